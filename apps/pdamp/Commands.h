@@ -9,5 +9,6 @@ int runCommand(const std::vector<std::string>& args);
 int collideCommand(const std::vector<std::string>& args);
 int corCommand(const std::vector<std::string>& args);
 int showCommand(const std::vector<std::string>& args);
+int designCommand(const std::vector<std::string>& args);
 
 } // namespace pdamp

@@ -19,7 +19,9 @@ void usage(std::FILE* out) {
       "          --radius R --restitution E --speed V [--integrator gear5|verlet] [--dt DT] [--json]\n"
       "      one binary impact with the run's contact code: measured restitution and contact time\n"
       "  cor --sphere S235 --radius R --against S235|AL6060|rigid --velocities LO:HI:N --out FILE.csv\n"
-      "      [--refinement F]  restitution e(v) by the axisymmetric impact FEA\n",
+      "      [--refinement F]  restitution e(v) by the axisymmetric impact FEA\n"
+      "  design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set KEY=VALUE]... [--json]\n"
+      "      bouncing-bed design rule: clearance, optimal stroke, loss at the optimum, eta* against stroke\n",
       out);
 }
 
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     if (cmd == "collide") return pdamp::collideCommand(args);
     if (cmd == "cor") return pdamp::corCommand(args);
     if (cmd == "show") return pdamp::showCommand(args);
+    if (cmd == "design") return pdamp::designCommand(args);
     std::fprintf(stderr, "pdamp: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;
