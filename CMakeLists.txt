@@ -46,6 +46,7 @@ target_compile_options(pdamp_bullet INTERFACE ${BULLET_CFLAGS_OTHER})
 
 add_subdirectory(geometry)
 add_subdirectory(engine)
+add_subdirectory(containers)
 add_subdirectory(analysis)
 add_subdirectory(scenarios)
 add_subdirectory(apps/pdamp)

@@ -46,7 +46,7 @@ struct Sums {
 double clearanceAlong(const Vec3& dir, const ModeSnapshot& s, const ModeBed& bed) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.position.size(); ++i) {
-    const Vec3& x = s.position[i];
+    const Vec3 x = s.position[i] - bed.centre;
     const double r = bed.radius[i];
     for (int k = 0; k < 3; ++k) {
       if (std::abs(dir[k]) < 1e-12) continue;

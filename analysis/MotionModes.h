@@ -37,7 +37,8 @@ struct ModeSnapshot {
 
 // What stays the same over the snapshots.
 struct ModeBed {
-  Vec3 halfExtents = Vec3::Zero();          // inner half edge lengths of the box [m]
+  Vec3 halfExtents = Vec3::Zero();          // inner half edge lengths of the box (or the cavity's bounds) [m]
+  Vec3 centre = Vec3::Zero();               // centre of that box in the snapshots' frame [m]
   std::vector<double> radius;               // per particle [m]; mass is taken as proportional to r^3
   Vec3 excitationDirection = Vec3(1, 0, 0); // d, unit, container axes
   Vec3 gravityDirection = Vec3(0, 0, -1);   // unit, or zero for zero gravity, container axes

@@ -1,12 +1,13 @@
 #include "scenarios/BedPreparation.h"
 
+#include "containers/Capacity.h"
 #include "engine/core/Errors.h"
 #include "engine/core/SplitMix.h"
 #include "engine/system/LatticeFill.h"
-#include "engine/system/RandomFill.h"
 #include "engine/system/Settler.h"
 #include "scenarios/StateFile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -40,22 +41,16 @@ PreparedBed fromFile(const Scenario& s, const ModelSetup& m) {
                      "holds " + std::to_string(bed.state.size()) +
                          " particles, the scenario's particles list " + std::to_string(expected));
   for (std::size_t i = 0; i < bed.state.size(); ++i) {
-    for (int w = 0; w < BoxWalls::kWallCount; ++w) {
-      if (m.walls.overlap(w, bed.state.x[i], bed.state.radius[i]) > 0.1 * bed.state.radius[i])
-        throw InputError(s.initialState.file, static_cast<int>(i) + 2, "x,y,z",
-                         "particle " + std::to_string(i) +
-                             " lies outside the container (positions are in the "
-                             "container frame, origin at the box centre)");
-    }
+    if (m.walls.maxOverlap(bed.state.x[i], bed.state.radius[i]) > 0.1 * bed.state.radius[i])
+      throw InputError(s.initialState.file, static_cast<int>(i) + 2, "x,y,z",
+                       "particle " + std::to_string(i) +
+                           " lies outside the container (positions are in the container frame; a box's "
+                           "origin is its centre)");
   }
   bed.description.push_back("initial state: " + std::to_string(bed.state.size()) + " particles read from " +
                             s.initialState.file);
   return bed;
 }
-
-} // namespace
-
-namespace {
 
 // Which particle group each of the n spheres belongs to: groups in order, then a seeded shuffle so mixed
 // beds are mixed.
@@ -68,12 +63,13 @@ std::vector<int> groupOrder(const Scenario& s, SplitMix& rng) {
   return group;
 }
 
-BedState placeOnSites(const Scenario& s, const ModelSetup& m, const std::vector<Vec3>& sites, SplitMix& rng) {
-  const std::vector<int> group = groupOrder(s, rng);
+// Spheres of the given groups on the sites, with a small seeded velocity that breaks the symmetry of a grid
+// while the bed settles.
+BedState placeOnSites(const Scenario& s, const ModelSetup& m, const std::vector<Vec3>& sites,
+                      const std::vector<int>& group, SplitMix& rng) {
   BedState placed;
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const auto& g = s.particles[static_cast<std::size_t>(group[i])];
-    // A small seeded velocity breaks the symmetry of the grid while the bed settles.
     const Vec3 jitter(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
     placed.add(g.radius, s.materials.at(g.material).density, m.materialIndex.at(g.material), sites[i],
                2e-3 * jitter);
@@ -81,74 +77,180 @@ BedState placeOnSites(const Scenario& s, const ModelSetup& m, const std::vector<
   return placed;
 }
 
-// Random dense fill: a loose grid in a box raised above the lid falls frictionless (under gravity, or under a
-// temporary gravity along -z in a zero-g scenario) to a random packing; the lid closes if the bed ends below
-// it.
-std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& m, const Vec3& down,
-                                           DemSettings settle, std::vector<std::string>& notes) {
-  const int n = totalCount(s);
-  const RandomFillResult rf = randomLooseFill(m.walls.half, m.maxRadius, n, down, s.simulation.seed);
+void append(BedState& to, const BedState& from) {
+  for (std::size_t i = 0; i < from.size(); ++i)
+    to.add(from.radius[i], from.density[i], from.material[i], from.x[i], from.v[i], from.w[i]);
+}
+
+// Height of the topmost sphere surface above the region's floor.
+double bedTop(const BedState& bed, const FillRegion& region) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < bed.size(); ++i)
+    top = std::max(top, -region.downSign * (bed.x[i][region.axis] - region.floor) + bed.radius[i]);
+  return top;
+}
+
+// Loose sites for the compaction fill: a grid of pitch 2.1 r_max with a seeded jitter that keeps
+// neighbours apart. With a lid: layers of the region's cross-section stacked from the floor as high as
+// needed (the lid is raised above them); without one: the lowest grid points of the cavity itself.
+std::vector<Vec3> looseSites(const FillRegion& region, double r, int count, unsigned long seed,
+                             double& stackHeight) {
+  const int a = region.axis, b = (a + 1) % 3, c = (a + 2) % 3;
+  const Aabb bounds = region.walls.bounds();
+  const double pitch = 2.1 * r;
+  const double jitter = 0.5 * (pitch - 2.0 * r);
+  const int nb = static_cast<int>(std::floor(bounds.size()[b] / pitch));
+  const int nc = static_cast<int>(std::floor(bounds.size()[c] / pitch));
+  if (nb < 1 || nc < 1)
+    throw InputError("the container is narrower than one particle of radius " + std::to_string(r));
+  // Centre the grid in the cross-section so the free space is shared by both sides.
+  const double b0 = bounds.centre()[b] - 0.5 * nb * pitch + 0.5 * pitch;
+  const double c0 = bounds.centre()[c] - 0.5 * nc * pitch + 0.5 * pitch;
+  const bool lid = static_cast<bool>(region.withLid);
+  const int maxLayers = lid ? count : static_cast<int>(std::floor(region.height() / pitch));
+  // With a lid only the cross-section matters (the region is prismatic along its axis): test the sites in
+  // the region raised well above one pitch, at mid-height.
+  const double probeHeight = std::max(region.height(), 4.0 * pitch);
+  const ContainerWalls probeWalls =
+      lid ? region.withLid(region.floor - region.downSign * probeHeight) : region.walls;
+  const double probeAt = region.floor - region.downSign * 0.5 * probeHeight;
+  SplitMix rng(seed ^ 0xf111ULL);
+  std::vector<Vec3> sites;
+  for (int k = 0; k < maxLayers && static_cast<int>(sites.size()) < count; ++k) {
+    const double u = 0.5 * pitch + k * pitch; // height above the floor
+    for (int i = 0; i < nb && static_cast<int>(sites.size()) < count; ++i) {
+      for (int j = 0; j < nc && static_cast<int>(sites.size()) < count; ++j) {
+        Vec3 p;
+        p[a] = region.floor - region.downSign * u;
+        p[b] = b0 + i * pitch;
+        p[c] = c0 + j * pitch;
+        Vec3 probe = p;
+        if (lid) probe[a] = probeAt;
+        if (!probeWalls.fits(probe, lid ? r : 0.5 * pitch)) continue;
+        p[b] += jitter * (2.0 * rng.uniform() - 1.0);
+        p[c] += jitter * (2.0 * rng.uniform() - 1.0);
+        p[a] += jitter * (2.0 * rng.uniform() - 1.0);
+        sites.push_back(p);
+        stackHeight = u + 0.5 * pitch;
+      }
+    }
+  }
+  return sites;
+}
+
+// Random dense fill of one region: loose sites fall frictionless under the fill gravity (along the region's
+// axis) to a random packing, are tapped, and, where the region has a lid, pressed in by it. Returns nothing
+// if the bed ends above the lid (the caller then uses ordered layers).
+std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& m, const FillRegion& region,
+                                           const std::vector<int>& group, DemSettings settle,
+                                           std::vector<std::string>& notes) {
+  const int n = static_cast<int>(group.size());
+  double stack = 0.0;
+  const std::vector<Vec3> sites = looseSites(region, m.maxRadius, n, s.simulation.seed, stack);
+  if (static_cast<int>(sites.size()) < n) return std::nullopt;
   SplitMix rng(s.simulation.seed ^ 0x5eedULL);
-  BedState loose = placeOnSites(s, m, rf.sites, rng);
+  BedState loose = placeOnSites(s, m, sites, group, rng);
   settle.friction = FrictionModel::None; // frictionless spheres reach a random close packing
-  if (settle.gravity.norm() == 0.0) settle.gravity = Vec3(0, 0, -kStandardGravity);
-  const BoxWalls raised{rf.raisedHalf};
-  SettleResult compact = settleBed(loose, m.table, raised, settle, 2e-3, 2.0);
+  const double g = settle.gravity.norm() > 0.0 ? settle.gravity.norm() : kStandardGravity;
+  settle.gravity = g * region.downSign * Vec3::Unit(region.axis);
+  const bool lid = static_cast<bool>(region.withLid);
+  const double height = region.height();
+  const ContainerWalls raised =
+      lid ? region.withLid(region.floor - region.downSign * std::max(height, stack)) : region.walls;
+  SettleResult compact;
+  BedState tapped;
+  try {
+    compact = settleBed(loose, m.table, raised, settle, 2e-3, 2.0);
+  } catch (const NumericalError&) {
+    // Frictionless spheres in a single layer on a flat floor never stop sliding: nothing to compact.
+    notes.emplace_back(
+        "fill: the random packing did not come to rest (a single layer slides freely): ordered "
+        "layers instead");
+    return std::nullopt;
+  }
   // Tap it: vertical shaking at Gamma = 1.5 and 50 Hz for 0.3 s lets the loose random packing find a denser
   // one (as a real damper is filled: shaken before the lid goes on), then let it come to rest again.
-  const Vec3 up = -rf.downSign * Vec3::Unit(rf.heightAxis);
+  const Vec3 up = -region.downSign * Vec3::Unit(region.axis);
   const double omega = 2.0 * std::numbers::pi * 50.0;
-  const BedState tapped = shakeBed(compact.state, m.table, raised, settle,
-                                   SineMotion(up, 1.5 * kStandardGravity / (omega * omega), omega), 0.3);
+  tapped = shakeBed(compact.state, m.table, raised, settle,
+                    SineMotion(up, 1.5 * kStandardGravity / (omega * omega), omega), 0.3);
   const double tapTime = compact.simulatedTime + 0.3;
-  double tapTimePress = 0.0;
-  compact = settleBed(tapped, m.table, raised, settle, 2e-3, 2.0);
+  try {
+    compact = settleBed(tapped, m.table, raised, settle, 2e-3, 2.0);
+  } catch (const NumericalError&) {
+    notes.emplace_back("fill: the tapped random packing did not come to rest: ordered layers instead");
+    return std::nullopt;
+  }
   BedState bed = compact.state;
-  for (auto& x : bed.x) x += rf.offset;
   for (auto& v : bed.v) v.setZero();
   for (auto& w : bed.w) w.setZero();
-  double top = bedTop(bed.x, bed.radius, m.walls.half, rf.heightAxis, rf.downSign);
-  const double lid = 2.0 * m.walls.half[rf.heightAxis];
+  double top = bedTop(bed, region);
   // Press it: a bed standing up to one radius above the rim is pushed down by the lid, lowered in steps of
   // 1 % of the radius (each step's overlap stays far below the stability bound), the frictionless spheres
-  // rearranging under it and coming to rest after each step. Bottom wall fixed throughout.
+  // rearranging under it and coming to rest after each step. The floor stays fixed throughout.
   int pressSteps = 0;
+  double pressTime = 0.0;
   const double rMax = m.maxRadius;
-  if (top > lid && top < lid + rMax) {
-    const int a = rf.heightAxis;
+  if (lid && top > height && top < height + rMax) {
     for (double h = top - 0.01 * rMax;; h -= 0.01 * rMax) {
-      const double height = std::max(h, lid);
-      Vec3 half = m.walls.half;
-      half[a] = 0.5 * height;
-      Vec3 offset = Vec3::Zero();
-      offset[a] = rf.downSign * (m.walls.half[a] - half[a]); // stage-box centre in the real frame
-      for (auto& x : bed.x) x -= offset;
-      const SettleResult pressed = settleBed(bed, m.table, BoxWalls{half}, settle, 2e-3, 0.5);
-      tapTimePress += pressed.simulatedTime;
+      const double level = std::max(h, height);
+      SettleResult pressed;
+      try {
+        pressed = settleBed(bed, m.table, region.withLid(region.floor - region.downSign * level), settle,
+                            2e-3, 0.5);
+      } catch (const NumericalError&) {
+        // A bed that keeps moving under the lid is jammed against it: too full for a random packing.
+        notes.emplace_back("fill: the lid could not press the random packing below " +
+                           std::to_string(1e3 * level) + " mm: ordered layers instead");
+        return std::nullopt;
+      }
+      pressTime += pressed.simulatedTime;
       bed = pressed.state;
-      for (auto& x : bed.x) x += offset;
       ++pressSteps;
-      if (height <= lid) break;
+      if (level <= height) break;
     }
     for (auto& v : bed.v) v.setZero();
-    top = bedTop(bed.x, bed.radius, m.walls.half, rf.heightAxis, rf.downSign);
+    top = bedTop(bed, region);
   }
-  char buf[256];
-  if (top > lid * (1.0 + 1e-9)) {
+  char buf[320];
+  if (top > height * (1.0 + 1e-9)) {
     std::snprintf(
         buf, sizeof buf,
         "fill: random compaction stood %.4g mm high, above the lid at %.4g mm: ordered layers instead",
-        1e3 * top, 1e3 * lid);
+        1e3 * top, 1e3 * height);
     notes.emplace_back(buf);
     return std::nullopt;
   }
   std::snprintf(
       buf, sizeof buf,
-      "fill: random, %d spheres from a loose grid compacted frictionless (fall, 0.3 s of tapping at "
-      "Gamma 1.5, rest, %d steps of the lid pressing; %.3g s) to %.4g mm high (lid at %.4g mm)",
-      n, pressSteps, tapTime + compact.simulatedTime + tapTimePress, 1e3 * top, 1e3 * lid);
+      "fill: random, %d spheres from a loose grid compacted frictionless along %c%c (fall, 0.3 s of "
+      "tapping at Gamma 1.5, rest%s; %.3g s) to %.4g mm high (%s %.4g mm)",
+      n, region.downSign < 0 ? '-' : '+', "xyz"[region.axis],
+      lid ? (", " + std::to_string(pressSteps) + " steps of the lid pressing").c_str() : "",
+      tapTime + compact.simulatedTime + pressTime, 1e3 * top, lid ? "lid at" : "cavity", 1e3 * height);
   notes.emplace_back(buf);
   return bed;
+}
+
+// Ordered layers of one region (the lattice kept where a sphere fits the cavity).
+BedState orderedBed(const Scenario& s, const ModelSetup& m, const FillRegion& region,
+                    const std::vector<int>& group, std::vector<std::string>& notes) {
+  const Aabb b = region.walls.bounds();
+  const ContainerWalls& walls = region.walls;
+  const double r = m.maxRadius;
+  SiteFilter keep;
+  if (walls.kind() != ContainerWalls::Kind::Box)
+    keep = [&walls, r](const Vec3& p) { return walls.fits(p, r); };
+  LatticeFillResult fill;
+  try {
+    fill = latticeFill(b.lower, b.upper, r, static_cast<int>(group.size()),
+                       region.downSign * Vec3::Unit(region.axis), s.simulation.seed, keep);
+  } catch (const InputError& e) {
+    throw InputError(s.sourceFile, 0, "particles", e.what()); // name the scenario and the key to change
+  }
+  notes.push_back("fill: " + fill.description);
+  SplitMix rng(s.simulation.seed ^ 0x5eedULL);
+  return placeOnSites(s, m, fill.sites, group, rng);
 }
 
 } // namespace
@@ -157,37 +259,49 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
   if (!s.initialState.file.empty()) return fromFile(s, m);
 
   const int n = totalCount(s);
-  const Vec3 down = s.gravity.norm() > 0.0 ? Vec3(s.gravity.normalized()) : Vec3(0, 0, -1);
-  LatticeFillResult fill;
-  try {
-    fill = latticeFill(m.walls.half, m.maxRadius, n, down, s.simulation.seed);
-  } catch (const InputError& e) {
-    throw InputError(s.sourceFile, 0, "particles", e.what()); // name the scenario and the key to change
-  }
+  const Vec3 gravity = m.settings.gravity; // container frame
+  const Vec3 down = gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1);
   PreparedBed bed;
-  bed.capacity = fill.capacity;
+  bed.capacity = capacity(*m.container, m.maxRadius, down);
+  if (n > bed.capacity) {
+    char buf[320];
+    std::snprintf(
+        buf, sizeof buf,
+        "%d spheres of radius %.4g m do not fit in the container: its ordered-layer fill holds at most "
+        "%d; use fewer or smaller particles or a larger container",
+        n, m.maxRadius, bed.capacity);
+    throw InputError(s.sourceFile, 0, "particles", buf);
+  }
 
   // The settling step resolves impacts at the speed of a fall through one diameter (ordered layers start
-  // touching) or, for the random fill, through the raised box.
+  // touching) or, for the random fill, through the raised region.
   auto settleSettings = [&](double fallHeight) {
     DemSettings d = m.settings;
-    const double g = s.gravity.norm() > 0.0 ? s.gravity.norm() : kStandardGravity;
+    const double g = gravity.norm() > 0.0 ? gravity.norm() : kStandardGravity;
     const double vFall = referenceImpactSpeed(0.0, g, fallHeight);
     d.dt = autoTimeStep(contactCandidates(s, m), vFall, maxDampingFactor(m, 2.0 * vFall), 1e-3).dt;
     return d;
   };
   const DemSettings settle = settleSettings(2.0 * m.maxRadius);
 
-  std::optional<BedState> random;
-  if (s.initialState.fill == FillMethod::Random)
-    random = compactedRandomBed(s, m, down, settleSettings(4.0 * m.walls.half.maxCoeff()), bed.description);
+  SplitMix groupRng(s.simulation.seed ^ 0x5eedULL);
+  const std::vector<int> groups = groupOrder(s, groupRng);
+  const std::vector<FillRegion> regions = m.container->fillRegions(down);
+  const std::vector<int> shares = m.container->shareParticles(n);
   BedState placed;
-  if (random) {
-    placed = *random;
-  } else {
-    SplitMix rng(s.simulation.seed ^ 0x5eedULL);
-    placed = placeOnSites(s, m, fill.sites, rng);
-    bed.description.push_back("fill: " + fill.description);
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < regions.size(); ++k) {
+    const FillRegion& region = regions[k];
+    const std::vector<int> group(groups.begin() + static_cast<long>(next),
+                                 groups.begin() + static_cast<long>(next) + shares[k]);
+    next += static_cast<std::size_t>(shares[k]);
+    if (group.empty()) continue;
+    std::optional<BedState> part;
+    if (s.initialState.fill == FillMethod::Random)
+      part =
+          compactedRandomBed(s, m, region, group,
+                             settleSettings(4.0 * region.walls.bounds().size().maxCoeff()), bed.description);
+    append(placed, part ? *part : orderedBed(s, m, region, group, bed.description));
   }
   const SettleResult settled = settleBed(placed, m.table, m.walls, settle);
   bed.state = settled.state;

@@ -109,22 +109,18 @@ ModelSetup makeModelSetup(const Scenario& s) {
   std::vector<std::string> restitutionLines;
   std::vector<std::shared_ptr<const RestitutionModel>> models;
   PairTable table = buildTable(s, mats, index, restitutionLines, models);
-  ModelSetup m{mats,
-               index,
-               std::move(table),
-               BoxWalls{0.5 * s.container.size},
-               DemSettings{},
-               0.0,
-               0.0,
-               std::move(models),
-               {}};
+  std::shared_ptr<const Container> container = makeContainer(s.container, s.sourceFile);
+  ContainerWalls walls = container->walls(s.container.walls);
+  ModelSetup m{
+      mats, index, std::move(table),  container, std::move(walls), s.container.orientation, DemSettings{},
+      0.0,  0.0,   std::move(models), {}};
   m.settings.friction = frictionOf(s.contact.friction.model);
   m.settings.mu = s.contact.friction.mu;
   m.settings.tau = s.contact.friction.tau;
   m.settings.integrator = s.simulation.integrator == IntegratorKind::VelocityVerlet
                               ? IntegratorChoice::VelocityVerlet
                               : IntegratorChoice::Gear5;
-  m.settings.gravity = s.gravity;
+  m.settings.gravity = m.toContainer(s.gravity);
   double rMin = 1e300;
   for (const auto& g : s.particles) {
     m.bedMass += g.count * sphereMass(g.radius, s.materials.at(g.material).density);
@@ -153,7 +149,20 @@ ModelSetup makeModelSetup(const Scenario& s) {
     m.choices.emplace_back(buf);
     break;
   }
-  m.choices.emplace_back("walls: analytic planes of the box (no mesh needed)");
+  for (const auto& line : m.container->describe()) m.choices.push_back(line);
+  if (s.container.orientationLabel != "none") {
+    const Vec3 g = m.settings.gravity;
+    std::snprintf(
+        buf, sizeof buf,
+        "orientation %s: simulated in the container's axes, gravity [%.4g, %.4g, %.4g] m/s^2 and the "
+        "drive rotated into them",
+        s.container.orientationLabel.c_str(), g.x(), g.y(), g.z());
+    m.choices.emplace_back(buf);
+  }
+  m.choices.emplace_back("walls: " + m.walls.describe() +
+                         (s.container.walls == WallMode::Mesh && s.container.shape != "mesh"
+                              ? " (walls: mesh forces the mesh path)"
+                              : ""));
   std::snprintf(buf, sizeof buf, "broadphase: Bullet sweep-and-prune, Verlet skin %.3g m", m.settings.skin);
   m.choices.emplace_back(buf);
   m.choices.emplace_back(std::string("integrator: ") + (m.settings.integrator == IntegratorChoice::Gear5

@@ -1,6 +1,7 @@
 #pragma once
 // Turns a validated Scenario into the engine's objects: materials and pair table, walls, settings, and the
 // time-step choice. Every choice that "models no more than the scene needs" is described for the summary.
+#include "containers/Container.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/TimeStepRule.h"
 #include "scenarios/Scenario.h"
@@ -15,8 +16,12 @@ struct ModelSetup {
   std::vector<Material> particleMaterials; // index = ParticleSet::material
   std::map<std::string, int> materialIndex;
   PairTable table;
-  BoxWalls walls;
-  DemSettings settings; // dt not yet set
+  std::shared_ptr<const Container> container;
+  ContainerWalls walls; // what the run uses (analytic or mesh), container frame
+  Mat3 orientation;     // container axes -> lab
+  DemSettings settings; // dt not yet set; gravity in the container frame
+  // A lab-frame direction (gravity, the drive) in the container's axes, where pdamp simulates.
+  Vec3 toContainer(const Vec3& lab) const { return orientation.transpose() * lab; }
   double bedMass = 0.0;
   double maxRadius = 0.0;
   std::vector<std::shared_ptr<const RestitutionModel>> restitutionModels; // one per pair of materials

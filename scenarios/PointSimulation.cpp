@@ -49,7 +49,8 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
 
   DemSettings settings = m.settings;
   settings.dt = r.timeStep.dt;
-  const SineMotion motion(e.direction, e.amplitude, omega);
+  // Simulated in the container's axes: a rotated container sees the drive (and gravity) rotated.
+  const SineMotion motion(m.toContainer(e.direction), e.amplitude, omega);
   // The bed starts co-moving with the container (which passes x = 0 at its top speed at t = 0), so the
   // discarded periods only have to wash out the packing, not a velocity jump.
   DemSystem sys(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
@@ -99,10 +100,13 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   r.dampingCaps = sys.dampingCaps();
   r.broadphaseRebuilds = sys.broadphaseRebuilds();
   ModeBed bed0;
-  bed0.halfExtents = m.walls.half;
+  const Aabb bounds = m.walls.bounds();
+  bed0.halfExtents = 0.5 * bounds.size();
+  bed0.centre = bounds.centre();
   bed0.radius = sys.particles().radius;
   bed0.excitationDirection = dir;
-  bed0.gravityDirection = s.gravity.norm() > 0.0 ? Vec3(s.gravity.normalized()) : Vec3::Zero();
+  bed0.gravityDirection =
+      settings.gravity.norm() > 0.0 ? Vec3(settings.gravity.normalized()) : Vec3::Zero();
   r.motionMode = classifyMotionMode(snapshots, bed0, r.speedAmplitude);
   r.modeSnapshots = static_cast<int>(snapshots.size());
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,11 +1,13 @@
 #include "scenarios/ScenarioLoader.h"
 
+#include "containers/Orientation.h"
 #include "engine/core/Errors.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -385,13 +387,126 @@ private:
   }
 
   ContainerSpec container(const Entry& e, const std::map<std::string, Material>& materials) const {
-    requireMap(e, {"shape", "size", "material", "mass"});
+    requireMap(e, {"shape", "size", "cylinder", "mesh", "orientation", "layers", "walls", "material", "mass"});
     ContainerSpec c;
-    if (auto s = find(e, "shape")) c.shape = choice(*s, {"box"});
-    c.size = vec3(require(e, "size"), "a number > 0 [m]", [](double x) { return x > 0; });
+    if (auto s = find(e, "shape")) c.shape = choice(*s, {"box", "cylinder", "mesh"});
+    const auto size = find(e, "size");
+    const auto cyl = find(e, "cylinder");
+    const auto mesh = find(e, "mesh");
+    // Each shape takes its own geometry key and no other's: a stray one is a mistake, not a default.
+    auto refuse = [&](const std::optional<Entry>& k, const char* name) {
+      if (k) fail(k->line, k->key, std::string("does not apply to shape ") + c.shape + "; " + name);
+    };
+    if (c.shape == "box") {
+      refuse(cyl, "a box takes size: [x, y, z]");
+      refuse(mesh, "a box takes size: [x, y, z]");
+      if (size) c.size = vec3(*size, "a number > 0 [m]", [](double x) { return x > 0; });
+      else fail(e.line, join(e.key, "size"), "required key 'size' is missing (shape box: inner edge lengths [x, y, z] in m)");
+    } else if (c.shape == "cylinder") {
+      refuse(size, "a cylinder takes cylinder: {radius, height, cap_offset, axis}");
+      refuse(mesh, "a cylinder takes cylinder: {radius, height, cap_offset, axis}");
+      if (!cyl) fail(e.line, join(e.key, "cylinder"), "required key 'cylinder' is missing (shape cylinder)");
+      c.cylinder = cylinder(*cyl);
+    } else {
+      refuse(size, "a mesh container takes mesh: {file, units, ...}");
+      refuse(cyl, "a mesh container takes mesh: {file, units, ...}");
+      if (!mesh) fail(e.line, join(e.key, "mesh"), "required key 'mesh' is missing (shape mesh)");
+      c.mesh = meshSpec(*mesh);
+    }
+    if (auto o = find(e, "orientation")) orientation(*o, c);
+    if (auto l = find(e, "layers")) {
+      if (c.shape != "box") fail(l->line, l->key, "horizontal inserts are available for shape box only");
+      requireMap(*l, {"count", "thickness"});
+      c.layers.count = integer(require(*l, "count"), "an integer >= 0 (plates)", [](long long x) { return x >= 0; });
+      if (auto t = find(*l, "thickness"))
+        c.layers.thickness = number(*t, "a number >= 0 [m]", [](double x) { return x >= 0; });
+      if (c.layers.count * c.layers.thickness >= c.size.z())
+        fail(l->line, l->key, "the plates are thicker together than the box is high; allowed: count * thickness < size z");
+    }
+    if (auto w = find(e, "walls")) {
+      const std::string mode = choice(*w, {"auto", "analytic", "mesh"});
+      c.walls = mode == "mesh" ? WallMode::Mesh : mode == "analytic" ? WallMode::Analytic : WallMode::Auto;
+      if (c.walls == WallMode::Analytic && c.shape == "mesh")
+        failValue(*w, "a mesh container has no analytic walls; allowed here: auto, mesh");
+    }
     c.material = materialName(require(e, "material"), materials);
     if (auto m = find(e, "mass")) c.mass = number(*m, "a number >= 0 [kg]", [](double x) { return x >= 0; });
     return c;
+  }
+
+  CylinderSpec cylinder(const Entry& e) const {
+    requireMap(e, {"radius", "height", "cap_offset", "axis"});
+    CylinderSpec c;
+    c.radius = number(require(e, "radius"), "a number > 0 [m]", [](double x) { return x > 0; });
+    c.height = number(require(e, "height"), "a number > 0 [m]", [](double x) { return x > 0; });
+    if (auto o = find(e, "cap_offset")) {
+      c.capOffset = number(*o, "a number [m] (+ screws the cap out, - in)", [](double) { return true; });
+      if (c.height + c.capOffset <= 0.0) failValue(*o, "screws the cap in past the bottom; allowed: cap_offset > -height");
+    }
+    if (auto a = find(e, "axis")) {
+      const std::string axis = choice(*a, {"x", "y", "z"});
+      c.axis = axis[0] - 'x';
+    }
+    return c;
+  }
+
+  MeshSpec meshSpec(const Entry& e) const {
+    requireMap(e, {"file", "units", "scale", "rotation", "translation", "flat_angle_deg"});
+    MeshSpec m;
+    m.file = dataFile(require(e, "file"));
+    m.units = choice(require(e, "units"), {"m", "mm", "in"});
+    if (auto s = find(e, "scale")) m.scale = number(*s, "a number > 0", [](double x) { return x > 0; });
+    if (auto r = find(e, "rotation")) {
+      requireMap(*r, {"axis", "angle_deg"});
+      const Entry axis = require(*r, "axis");
+      m.rotationAxis = vec3(axis, "a number", [](double) { return true; });
+      if (m.rotationAxis.norm() == 0.0) failValue(axis, "must not be the zero vector");
+      m.rotationDeg = number(require(*r, "angle_deg"), "a number [deg]", [](double) { return true; });
+    }
+    if (auto t = find(e, "translation")) m.translation = vec3(*t, "a number [m]", [](double) { return true; });
+    if (auto f = find(e, "flat_angle_deg"))
+      m.flatAngleDeg = number(*f, "a number in [0, 30) [deg]", [](double x) { return x >= 0 && x < 30; });
+    return m;
+  }
+
+  // orientation: {preset: x45 | y45 | corner}, {axis: [x, y, z], angle_deg: a} or {euler_deg: [a, b, c]};
+  // a bare preset name is accepted too.
+  void orientation(const Entry& e, ContainerSpec& c) const {
+    if (e.node.IsScalar()) {
+      const std::string name = choice(e, {"x45", "y45", "corner"});
+      c.orientation = orientationPreset(name);
+      c.orientationLabel = name;
+      return;
+    }
+    requireMap(e, {"preset", "axis", "angle_deg", "euler_deg"});
+    const auto preset = find(e, "preset"), axis = find(e, "axis"), angle = find(e, "angle_deg"),
+               euler = find(e, "euler_deg");
+    const int given = (preset ? 1 : 0) + (axis || angle ? 1 : 0) + (euler ? 1 : 0);
+    if (given != 1)
+      fail(e.line, e.key, "give exactly one of preset, {axis, angle_deg} or euler_deg");
+    if (preset) {
+      const std::string name = choice(*preset, {"x45", "y45", "corner"});
+      c.orientation = orientationPreset(name);
+      c.orientationLabel = name;
+    } else if (euler) {
+      const Vec3 a = vec3(*euler, "a number [deg]", [](double) { return true; });
+      c.orientation = eulerRotation(a);
+      c.orientationLabel = "euler_deg [" + fmtNumber(a.x()) + ", " + fmtNumber(a.y()) + ", " + fmtNumber(a.z()) + "]";
+    } else {
+      if (!axis || !angle) fail(e.line, e.key, "an axis-angle orientation needs both axis and angle_deg");
+      const Vec3 ax = vec3(*axis, "a number", [](double) { return true; });
+      if (ax.norm() == 0.0) failValue(*axis, "must not be the zero vector");
+      const double deg = number(*angle, "a number [deg]", [](double) { return true; });
+      c.orientation = axisAngleRotation(ax, deg);
+      c.orientationLabel = "axis [" + fmtNumber(ax.x()) + ", " + fmtNumber(ax.y()) + ", " + fmtNumber(ax.z()) +
+                           "] by " + fmtNumber(deg) + " deg";
+    }
+  }
+
+  static std::string fmtNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
   }
 
   std::vector<ParticleGroupSpec> particles(const Entry& e,

@@ -1,6 +1,7 @@
 #include "engine/system/DemSystem.h"
 
 #include "engine/collision/Broadphase.h"
+#include "engine/collision/MeshWallQuery.h"
 #include "engine/contact/GonthierLaw.h"
 #include "engine/core/Errors.h"
 #include "engine/integrator/Gear5.h"
@@ -23,6 +24,26 @@ double dashpotZeta(double e) {
   return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 
+// The analytic wall kinds, as analyticWallForces sees them: all overlaps of one particle, and wall normals.
+struct BoxEval {
+  static constexpr int kWallCount = BoxWalls::kWallCount;
+  const BoxWalls* boxes;
+  const int* compartment;
+  void eval(std::size_t i, const Vec3& p, double r, double (&out)[kWallCount]) const {
+    boxes[compartment[i]].overlaps(p, r, out);
+  }
+  static Vec3 normal(int w) { return BoxWalls::inwardNormal(w); }
+};
+struct CylinderEval {
+  static constexpr int kWallCount = CylinderWalls::kWallCount;
+  CylinderWalls c;
+  Vec3 curvedNormal; // of the particle last evaluated
+  void eval(std::size_t, const Vec3& p, double r, double (&out)[kWallCount]) {
+    c.overlaps(p, r, out, curvedNormal);
+  }
+  Vec3 normal(int w) const { return w == 0 ? curvedNormal : c.capNormal(w); }
+};
+
 std::unique_ptr<Integrator> makeIntegrator(IntegratorChoice c) {
   if (c == IntegratorChoice::VelocityVerlet) return std::make_unique<VelocityVerlet>();
   return std::make_unique<Gear5>();
@@ -30,9 +51,9 @@ std::unique_ptr<Integrator> makeIntegrator(IntegratorChoice c) {
 
 } // namespace
 
-DemSystem::DemSystem(ParticleSet particles, PairTable table, BoxWalls walls, SineMotion motion,
+DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls walls, SineMotion motion,
                      DemSettings settings, double startTime)
-    : particles_(std::move(particles)), table_(std::move(table)), walls_(walls), motion_(motion),
+    : particles_(std::move(particles)), table_(std::move(table)), walls_(std::move(walls)), motion_(motion),
       settings_(settings), rotation_(settings.friction != FrictionModel::None),
       integrator_(makeIntegrator(settings.integrator)), time_(startTime) {
   const std::size_t n = particles_.size();
@@ -47,11 +68,23 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, BoxWalls walls, Sin
   // The broadphase works in the lab frame: the world box is the container's sweep plus a margin.
   const Vec3 sweep = motion_.amplitude() * motion_.direction().cwiseAbs();
   const Vec3 margin = Vec3::Constant(2.0 * rMax + 2.0 * settings_.skin);
-  broadphase_ = std::make_unique<Broadphase>(particles_.radius, Vec3(-walls_.half - sweep - margin),
-                                             Vec3(walls_.half + sweep + margin), settings_.skin);
+  const Aabb bounds = walls_.bounds();
+  broadphase_ = std::make_unique<Broadphase>(particles_.radius, Vec3(bounds.lower - sweep - margin),
+                                             Vec3(bounds.upper + sweep + margin), settings_.skin);
 
-  wallContacts_.assign(n * BoxWalls::kWallCount, ContactHistory{});
-  wallMask_.assign(n, 0);
+  if (walls_.isMesh()) {
+    meshQuery_ = std::make_unique<MeshWallQuery>(walls_.triangles(), particles_.radius, settings_.skin);
+    meshHistory_.resize(n);
+    escapeBounds_ = bounds;
+    escapeBounds_.lower -= Vec3::Constant(rMax);
+    escapeBounds_.upper += Vec3::Constant(rMax);
+  } else {
+    wallContacts_.assign(n * ContainerWalls::kMaxAnalyticWalls, ContactHistory{});
+    wallMask_.assign(n, 0);
+  }
+  compartment_.assign(n, 0);
+  const Vec3 c0 = motion_.position(time_);
+  for (std::size_t i = 0; i < n; ++i) compartment_[i] = walls_.compartmentOf(particles_.x[i] - c0);
   wallK_.resize(n);
   wallKt_.resize(n);
   wallMt_.resize(n);
@@ -82,8 +115,13 @@ long DemSystem::broadphaseRebuilds() const {
 }
 
 double DemSystem::wallOverlap(int i, int w) const {
-  const Vec3 p = particles_.x[static_cast<std::size_t>(i)] - motion_.position(time_);
-  return walls_.overlap(w, p, particles_.radius[static_cast<std::size_t>(i)]);
+  const std::size_t k = static_cast<std::size_t>(i);
+  const Vec3 p = particles_.x[k] - motion_.position(time_);
+  return walls_.boxes()[static_cast<std::size_t>(compartment_[k])].overlap(w, p, particles_.radius[k]);
+}
+
+long DemSystem::meshQueries() const {
+  return meshQuery_ ? static_cast<long>(meshQuery_->queries()) : 0L;
 }
 
 void DemSystem::step() {
@@ -207,9 +245,8 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
   }
   refreshPairs();
 
-  double normalPower = 0.0, frictionPower = 0.0, wallPower = 0.0;
+  double normalPower = 0.0, frictionPower = 0.0;
   long evaluations = 0, caps = 0;
-  const int wallIndex = table_.wallIndex();
 
   // Particle-particle contacts. n points from j to i; the contact point moves with
   // v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n (physics-reference 3.1).
@@ -255,22 +292,76 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
     force[j] -= fi;
   }
 
-  // Particle-wall contacts: analytic planes in the container frame; the wall moves with the container.
+  WallSums sums;
+  sums.normalPower = normalPower;
+  sums.frictionPower = frictionPower;
+  sums.evaluations = evaluations;
+  sums.caps = caps;
+  switch (walls_.kind()) {
+  case ContainerWalls::Kind::Box:
+    analyticWallForces<F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, sums);
+    break;
+  case ContainerWalls::Kind::Cylinder:
+    analyticWallForces<F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, sums);
+    break;
+  case ContainerWalls::Kind::Mesh:
+    meshWallForces<F>(t, sums);
+    break;
+  }
+  const double wallPower = sums.bed.dot(motion_.velocity(t));
+  bedForce_ = sums.bed;
+  totals_.containerWork += wallPower * dt;
+  totals_.normalDissipation += sums.normalPower * dt;
+  totals_.frictionDissipation += sums.frictionPower * dt;
+  contactEvaluations_ += sums.evaluations;
+  dampingCaps_ += sums.caps;
+}
+
+template <FrictionModel F>
+inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3& nrm, double overlap,
+                                   const Vec3& vWall, double t, int wall, WallSums& sums) {
+  ParticleSet& p = particles_;
+  const double r = p.radius[i];
+  ++sums.evaluations;
+  if (overlap > settings_.maxOverlapRatio * r) overlapFailure(overlap, r, static_cast<int>(i), -1 - wall, t);
+  Vec3 vRel = p.v[i] - vWall;
+  if constexpr (F != FrictionModel::None) vRel -= r * p.w[i].cross(nrm);
+  const double overlapRate = -vRel.dot(nrm);
+  if (!c.touching || overlapRate > c.approachSpeed)
+    updateApproach<F>(c, overlapRate, table_.get(p.material[i], table_.wallIndex()));
+  const NormalForce fn =
+      gonthierForce(wallK_[i], overlap, overlapRate, c.damping, wallMaxDamping_[i], sums.caps);
+  sums.normalPower += fn.dissipatedPower;
+  Vec3 fi = fn.force * nrm;
+  if constexpr (F != FrictionModel::None) {
+    const Vec3 ft = tangentialForce<F>(c, nrm, vRel, fn.force, overlap, wallKt_[i], wallMt_[i],
+                                       wallFrictionCap_[i], sums.frictionPower);
+    fi += ft;
+    p.torque[i] -= r * nrm.cross(ft);
+  }
+  p.force[i] += fi;
+  sums.bed += fi;
+}
+
+// Analytic walls (box compartments, cylinder): all overlaps of a particle without branches, then only the
+// walls touched now or last step, in increasing wall order. Most particles of a bed touch one wall, none
+// more than three, so a short bit loop replaces a data-dependent branch per wall.
+template <FrictionModel F, class Walls>
+void DemSystem::analyticWallForces(Walls walls, double t, WallSums& sums) {
+  constexpr int kWalls = Walls::kWallCount;
+  static_assert(kWalls <= ContainerWalls::kMaxAnalyticWalls);
   const Vec3 c0 = motion_.position(t);
   const Vec3 vWall = motion_.velocity(t);
-  Vec3 bed = Vec3::Zero();
-  const BoxWalls walls = walls_; // a local copy the compiler need not reload after force stores
+  const std::size_t n = particles_.size();
+  const Vec3* __restrict x = particles_.x.data();
+  const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 pos = x[i] - c0;
-    const double r = radius[i];
-    // The six overlaps without branches, then only the walls touched now or last step, in increasing wall
-    // order: most particles of a bed touch one side wall, none touches more than three, so this replaces
-    // six data-dependent branches per particle by a short bit loop.
-    double overlaps[BoxWalls::kWallCount];
-    walls.overlaps(pos, r, overlaps);
+    double overlaps[kWalls];
+    walls.eval(i, pos, radius[i], overlaps);
     unsigned touching = 0;
-    for (int wi = 0; wi < BoxWalls::kWallCount; ++wi)
+    for (int wi = 0; wi < kWalls; ++wi)
       touching |= static_cast<unsigned>(!(overlaps[wi] <= 0.0)) << wi; // NaN counts as touching
     unsigned todo = touching | wallMask[i];
     if (todo == 0) continue;
@@ -278,41 +369,45 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
     do {
       const int wi = std::countr_zero(todo);
       todo &= todo - 1;
-      ContactHistory& c = wallContacts_[i * BoxWalls::kWallCount + static_cast<std::size_t>(wi)];
-      const double overlap = overlaps[wi];
+      ContactHistory& c = wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(wi)];
       if (((touching >> wi) & 1u) == 0) { // touched last step, released now
-        release<F>(c, frictionPower);
+        release<F>(c, sums.frictionPower);
         continue;
       }
-      ++evaluations;
-      if (overlap > overlapLimit * r) overlapFailure(overlap, r, static_cast<int>(i), -1 - wi, t);
-      const Vec3 nrm = BoxWalls::inwardNormal(wi);
-      Vec3 vRel = v[i] - vWall;
-      if constexpr (F != FrictionModel::None) vRel -= r * w[i].cross(nrm);
-      const double overlapRate = -vRel.dot(nrm);
-      if (!c.touching || overlapRate > c.approachSpeed)
-        updateApproach<F>(c, overlapRate, table_.get(p.material[i], wallIndex));
-      const NormalForce fn =
-          gonthierForce(wallK_[i], overlap, overlapRate, c.damping, wallMaxDamping_[i], caps);
-      normalPower += fn.dissipatedPower;
-      Vec3 fi = fn.force * nrm;
-      if constexpr (F != FrictionModel::None) {
-        const Vec3 ft = tangentialForce<F>(c, nrm, vRel, fn.force, overlap, wallKt_[i], wallMt_[i],
-                                           wallFrictionCap_[i], frictionPower);
-        fi += ft;
-        torque[i] -= r * nrm.cross(ft);
-      }
-      force[i] += fi;
-      bed += fi;
+      wallContact<F>(i, c, walls.normal(wi), overlaps[wi], vWall, t, wi, sums);
     } while (todo != 0);
   }
-  wallPower = bed.dot(vWall);
-  bedForce_ = bed;
-  totals_.containerWork += wallPower * dt;
-  totals_.normalDissipation += normalPower * dt;
-  totals_.frictionDissipation += frictionPower * dt;
-  contactEvaluations_ += evaluations;
-  dampingCaps_ += caps;
+}
+
+// Mesh walls: each particle's candidate triangles (refreshed after it moved half the skin relative to the
+// container), its contacts one per wall feature, and their histories matched by feature key.
+template <FrictionModel F> void DemSystem::meshWallForces(double t, WallSums& sums) {
+  const Vec3 c0 = motion_.position(t);
+  const Vec3 vWall = motion_.velocity(t);
+  const TriangleMesh& mesh = walls_.triangles();
+  const MeshTopology& topology = walls_.topology();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Vec3 pos = particles_.x[i] - c0;
+    if (!escapeBounds_.contains(pos)) escapeFailure(static_cast<int>(i), pos, t);
+    const int id = static_cast<int>(i);
+    meshQuery_->refresh(id, pos);
+    const std::span<const int> candidates = meshQuery_->candidates(id);
+    std::vector<MeshHistory>& history = meshHistory_[i];
+    if (candidates.empty() && history.empty()) continue;
+    sphereMeshContacts(mesh, topology, pos, particles_.radius[i], candidates, meshContacts_);
+    meshNext_.clear();
+    std::size_t old = 0;
+    for (const MeshContact& mc : meshContacts_) {
+      while (old < history.size() && history[old].key < mc.key)
+        release<F>(history[old++].h, sums.frictionPower);
+      ContactHistory h;
+      if (old < history.size() && history[old].key == mc.key) h = history[old++].h;
+      wallContact<F>(i, h, mc.normal, mc.overlap, vWall, t, mc.triangle, sums);
+      meshNext_.push_back({mc.key, h});
+    }
+    while (old < history.size()) release<F>(history[old++].h, sums.frictionPower);
+    history.assign(meshNext_.begin(), meshNext_.end());
+  }
 }
 
 EnergyState DemSystem::energyState() const {
@@ -327,11 +422,39 @@ EnergyState DemSystem::energyState() const {
     s.stored += c.h.spring.energy;
   }
   const Vec3 c0 = motion_.position(time_);
+  auto hertz = [&](std::size_t i, double overlap) {
+    return overlap > 0.0 ? 0.4 * wallK_[i] * overlap * overlap * std::sqrt(overlap) : 0.0;
+  };
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (int w = 0; w < BoxWalls::kWallCount; ++w) {
-      const double overlap = walls_.overlap(w, p.x[i] - c0, p.radius[i]);
-      if (overlap > 0.0) s.stored += 0.4 * wallK_[i] * overlap * overlap * std::sqrt(overlap);
-      s.stored += wallContacts_[i * BoxWalls::kWallCount + static_cast<std::size_t>(w)].spring.energy;
+    const Vec3 pos = p.x[i] - c0;
+    const double r = p.radius[i];
+    double overlaps[ContainerWalls::kMaxAnalyticWalls];
+    int count = 0;
+    switch (walls_.kind()) {
+    case ContainerWalls::Kind::Box:
+      BoxEval{walls_.boxes().data(), compartment_.data()}.eval(i, pos, r, overlaps);
+      count = BoxWalls::kWallCount;
+      break;
+    case ContainerWalls::Kind::Cylinder: {
+      double o[CylinderWalls::kWallCount];
+      CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}.eval(i, pos, r, o);
+      std::copy(o, o + CylinderWalls::kWallCount, overlaps);
+      count = CylinderWalls::kWallCount;
+      break;
+    }
+    case ContainerWalls::Kind::Mesh: {
+      std::vector<int> near;
+      meshQuery_->query(pos, r, near);
+      for (const MeshContact& c : sphereMeshContacts(walls_.triangles(), walls_.topology(), pos, r, near))
+        s.stored += hertz(i, c.overlap);
+      for (const MeshHistory& h : meshHistory_[i]) s.stored += h.h.spring.energy;
+      continue;
+    }
+    }
+    for (int w = 0; w < count; ++w) {
+      s.stored += hertz(i, overlaps[w]);
+      s.stored +=
+          wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(w)].spring.energy;
     }
   }
   return s;
@@ -350,6 +473,17 @@ void DemSystem::checkFinite() const {
         time_, steps_, settings_.dt);
     throw NumericalError(buf);
   }
+}
+
+void DemSystem::escapeFailure(int i, const Vec3& position, double t) const {
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "particle %d left the container at t = %.6g s (step %ld; centre at [%.4g, %.4g, %.4g] mm in the "
+      "container frame): the time step dt = %.3g s is too large, or the mesh has a gap. Fix: use "
+      "simulation.dt: auto, or check the mesh (pdamp mesh export writes what the run uses)",
+      i, t, steps_, 1e3 * position.x(), 1e3 * position.y(), 1e3 * position.z(), settings_.dt);
+  throw NumericalError(buf);
 }
 
 void DemSystem::overlapFailure(double overlap, double rStar, int i, int j, double t) const {

@@ -1,16 +1,17 @@
 #pragma once
-// One DEM simulation of spheres in a translating box: owns the particles, walls, motion, broadphase,
+// One DEM simulation of spheres in a translating container: owns the particles, walls, motion, broadphase,
 // contact histories and integrator, and advances them one step at a time in a fixed order:
 //   predict -> container pose at t+dt -> broadphase (lazy, skin) -> contact forces (normal + friction)
 //   -> correct -> stability checks.
-// The law combination is chosen once (a template per friction model), never per contact.
-#include "engine/collision/BoxWalls.h"
+// The law combination is chosen once (a template per friction model and wall kind), never per contact.
+#include "engine/collision/ContainerWalls.h"
 #include "engine/contact/FrictionLaws.h"
 #include "engine/integrator/Integrator.h"
 #include "engine/motion/SineMotion.h"
 #include "engine/particles/PairTable.h"
 #include "engine/particles/ParticleSet.h"
 #include "engine/system/EnergyLedger.h"
+#include "geometry/SphereTriangleContact.h"
 
 #include <memory>
 #include <string>
@@ -20,6 +21,7 @@
 namespace pdamp {
 
 class Broadphase;
+class MeshWallQuery;
 
 enum class FrictionModel { None, Sliding, Sticking };
 enum class IntegratorChoice { Gear5, VelocityVerlet };
@@ -37,10 +39,11 @@ struct DemSettings {
 
 class DemSystem {
 public:
-  // `walls` are in the container frame, whose origin is the box centre; the container moves by `motion`
-  // (lab frame) and is at motion.position(startTime) when the run starts.
-  DemSystem(ParticleSet particles, PairTable table, BoxWalls walls, SineMotion motion, DemSettings settings,
-            double startTime = 0.0);
+  // `walls` are in the container frame (a box's origin is its centre); the container translates by
+  // `motion` and is at motion.position(startTime) when the run starts. Particles of a compartmented box
+  // belong to the compartment they start in.
+  DemSystem(ParticleSet particles, PairTable table, ContainerWalls walls, SineMotion motion,
+            DemSettings settings, double startTime = 0.0);
   ~DemSystem();
   DemSystem(const DemSystem&) = delete;
   DemSystem& operator=(const DemSystem&) = delete;
@@ -56,7 +59,7 @@ public:
   const DemSettings& settings() const { return settings_; }
   const ParticleSet& particles() const { return particles_; }
   const SineMotion& motion() const { return motion_; }
-  const BoxWalls& walls() const { return walls_; }
+  const ContainerWalls& walls() const { return walls_; }
   bool rotationIntegrated() const { return rotation_; }
 
   // Force the walls exerted on the particles at the last force evaluation (lab frame) [N].
@@ -70,8 +73,10 @@ public:
   long dampingCaps() const { return dampingCaps_; }
   long broadphaseRebuilds() const;
 
-  // Overlap of pair (i, j) or, for the binary-impact tool, of particle i with wall w.
+  // For the binary-impact tool: overlap of particle i with analytic wall w of its box compartment.
   double wallOverlap(int i, int w) const;
+  // Mesh walls: BVH queries made so far (0 for analytic walls).
+  long meshQueries() const;
 
 private:
   // What a contact remembers while it lasts.
@@ -92,7 +97,19 @@ private:
     ContactHistory h;
   };
 
+  // What the wall loops add up over one force evaluation.
+  struct WallSums {
+    Vec3 bed = Vec3::Zero();
+    double normalPower = 0, frictionPower = 0;
+    long evaluations = 0, caps = 0;
+  };
   template <FrictionModel F> void computeForces(double t);
+  template <FrictionModel F, class Walls> void analyticWallForces(Walls walls, double t, WallSums& sums);
+  template <FrictionModel F> void meshWallForces(double t, WallSums& sums);
+  // One particle-wall contact: normal force and friction on particle i (lab frame), history updated.
+  template <FrictionModel F>
+  [[gnu::always_inline]] void wallContact(std::size_t i, ContactHistory& c, const Vec3& nrm, double overlap,
+                                          const Vec3& vWall, double t, int wall, WallSums& sums);
   template <FrictionModel F>
   void updateApproach(ContactHistory& h, double overlapRate, const PairProperties& pp) const;
   template <FrictionModel F> void release(ContactHistory& h, double& frictionPower) const;
@@ -106,10 +123,11 @@ private:
   void refreshPairs();
   void checkFinite() const;
   [[noreturn]] void overlapFailure(double overlap, double rStar, int i, int j, double t) const;
+  [[noreturn]] void escapeFailure(int i, const Vec3& position, double t) const;
 
   ParticleSet particles_;
   PairTable table_;
-  BoxWalls walls_;
+  ContainerWalls walls_;
   SineMotion motion_;
   DemSettings settings_;
   bool rotation_;
@@ -123,8 +141,19 @@ private:
     bool touching; // mirrors pairs_[k].h.touching
   };
   std::vector<HotPair> hot_;
-  std::vector<unsigned char> wallMask_;      // per particle: bit w set while touching wall w
-  std::vector<ContactHistory> wallContacts_; // BoxWalls::kWallCount per particle
+  std::vector<unsigned char> wallMask_;      // analytic walls, per particle: bit w set while touching wall w
+  std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
+  std::vector<int> compartment_;             // compartmented box: each particle's box
+  // Mesh walls: candidate triangles per particle, and the history of each touching feature (sorted by key).
+  struct MeshHistory {
+    int key;
+    ContactHistory h;
+  };
+  std::unique_ptr<MeshWallQuery> meshQuery_;
+  std::vector<std::vector<MeshHistory>> meshHistory_;
+  std::vector<MeshHistory> meshNext_;
+  std::vector<MeshContact> meshContacts_;
+  Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
   std::vector<double> wallK_, wallKt_, wallMt_;
   std::vector<double> wallMaxDamping_,
       wallFrictionCap_; // per particle, as PairContact::maxDamping/frictionCap

@@ -3,6 +3,7 @@
 #include "engine/core/Errors.h"
 #include "engine/core/SplitMix.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -13,10 +14,15 @@ namespace {
 
 constexpr double kTol = 1e-9; // relative slack so a sphere exactly fitting a wall is kept
 
-// Grid coordinates along one axis: first at lo, pitch 2r, last <= hi.
-std::vector<double> gridLine(double lo, double hi, double r) {
+// Grid coordinates along one axis: first at lo, pitch 2r, last <= hi; or, centred, shifted by half the room
+// left over so the grid sits symmetrically (a curved cavity holds more of a grid centred on its axis).
+std::vector<double> gridLine(double lo, double hi, double r, bool centred = false) {
   std::vector<double> out;
   for (double u = lo; u <= hi + kTol * r; u += 2.0 * r) out.push_back(u);
+  if (centred && !out.empty()) {
+    const double shift = 0.5 * std::max(0.0, hi - out.back());
+    for (double& u : out) u += shift;
+  }
   return out;
 }
 
@@ -26,7 +32,8 @@ struct Lattice {
   std::vector<std::vector<Vec3>> layers;
 };
 
-Lattice buildLattice(const Vec3& half, double r, const Vec3& down) {
+// The lattice in the box [lo, hi]; `keep` (if set) drops sites where a sphere does not fit the real cavity.
+Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down, const SiteFilter& keep) {
   Lattice L;
   if (down.norm() > 0.0) {
     down.cwiseAbs().maxCoeff(&L.axis);
@@ -34,15 +41,17 @@ Lattice buildLattice(const Vec3& half, double r, const Vec3& down) {
   }
   L.b = (L.axis + 1) % 3;
   L.c = (L.axis + 2) % 3;
-  const std::vector<double> aB = gridLine(-half[L.b] + r, half[L.b] - r, r);
-  const std::vector<double> aC = gridLine(-half[L.c] + r, half[L.c] - r, r);
-  const std::vector<double> bB = gridLine(-half[L.b] + 2.0 * r, half[L.b] - r, r);
-  const std::vector<double> bC = gridLine(-half[L.c] + 2.0 * r, half[L.c] - r, r);
+  // A box's lattice starts at its walls; a filtered (curved or meshed) cavity's is centred in its bounds.
+  const bool centred = static_cast<bool>(keep);
+  const std::vector<double> aB = gridLine(lo[L.b] + r, hi[L.b] - r, r, centred);
+  const std::vector<double> aC = gridLine(lo[L.c] + r, hi[L.c] - r, r, centred);
+  const std::vector<double> bB = gridLine(lo[L.b] + 2.0 * r, hi[L.b] - r, r, centred);
+  const std::vector<double> bC = gridLine(lo[L.c] + 2.0 * r, hi[L.c] - r, r, centred);
   if (aB.empty() || aC.empty()) return L; // narrower than one sphere
   // Hollow layers only where they exist; otherwise square layers stack directly (pitch 2r).
   const bool hollow = !bB.empty() && !bC.empty();
   const double pitch = hollow ? r * std::sqrt(2.0) : 2.0 * r;
-  const double height = 2.0 * half[L.axis];
+  const double height = hi[L.axis] - lo[L.axis];
   for (int k = 0;; ++k) {
     const double u = r + k * pitch; // centre height above the bottom wall
     if (u > height - r + kTol * r) break;
@@ -53,10 +62,10 @@ Lattice buildLattice(const Vec3& half, double r, const Vec3& down) {
     for (double vb : gb) {
       for (double vc : gc) {
         Vec3 s;
-        s[L.axis] = L.sign * (half[L.axis] - u); // bottom wall is at sign * half
+        s[L.axis] = L.sign < 0.0 ? lo[L.axis] + u : hi[L.axis] - u; // u above the bottom wall
         s[L.b] = vb;
         s[L.c] = vc;
-        layer.push_back(s);
+        if (!keep || keep(s)) layer.push_back(s);
       }
     }
     L.layers.push_back(std::move(layer));
@@ -67,22 +76,35 @@ Lattice buildLattice(const Vec3& half, double r, const Vec3& down) {
 } // namespace
 
 int latticeCapacity(const Vec3& half, double siteRadius, const Vec3& down) {
+  return latticeCapacity(-half, half, siteRadius, down, {});
+}
+
+int latticeCapacity(const Vec3& lo, const Vec3& hi, double siteRadius, const Vec3& down,
+                    const SiteFilter& keep) {
   int n = 0;
-  for (const auto& layer : buildLattice(half, siteRadius, down).layers) n += static_cast<int>(layer.size());
+  for (const auto& layer : buildLattice(lo, hi, siteRadius, down, keep).layers)
+    n += static_cast<int>(layer.size());
   return n;
 }
 
 LatticeFillResult latticeFill(const Vec3& half, double r, int count, const Vec3& down, unsigned long seed) {
-  const Lattice L = buildLattice(half, r, down);
+  return latticeFill(-half, half, r, count, down, seed, {});
+}
+
+LatticeFillResult latticeFill(const Vec3& lo, const Vec3& hi, double r, int count, const Vec3& down,
+                              unsigned long seed, const SiteFilter& keep) {
+  const Vec3 half = 0.5 * (hi - lo);
+  const Lattice L = buildLattice(lo, hi, r, down, keep);
   LatticeFillResult res;
   res.heightAxis = L.axis;
   for (const auto& layer : L.layers) res.capacity += static_cast<int>(layer.size());
   if (count > res.capacity) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "%d spheres of radius %.4g m do not fit in the %.4g x %.4g x %.4g m box: the ordered-layer "
+                  "%d spheres of radius %.4g m do not fit in the %.4g x %.4g x %.4g m %s: the ordered-layer "
                   "fill holds at most %d; use fewer or smaller particles or a larger container",
-                  count, r, 2 * half.x(), 2 * half.y(), 2 * half.z(), res.capacity);
+                  count, r, 2 * half.x(), 2 * half.y(), 2 * half.z(), keep ? "container (bounds)" : "box",
+                  res.capacity);
     throw InputError(buf);
   }
   SplitMix rng(seed);

@@ -10,6 +10,7 @@
 // the largest radius.
 #include "engine/core/Vec3.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct LatticeFillResult {
   std::string description;
 };
 
+// Keeps a site (a sphere centre) only if the sphere fits the real cavity; empty: keep all.
+using SiteFilter = std::function<bool(const Vec3&)>;
+
 // half: half inner edge lengths; down: gravity direction in the container frame (zero: -z).
 // Throws InputError when `count` spheres do not fit.
 LatticeFillResult latticeFill(const Vec3& half, double siteRadius, int count, const Vec3& down,
@@ -30,5 +34,12 @@ LatticeFillResult latticeFill(const Vec3& half, double siteRadius, int count, co
 
 // Capacity only (N_max for the relative clearance of paper Eq. 21).
 int latticeCapacity(const Vec3& half, double siteRadius, const Vec3& down);
+
+// The same lattice over the box [lo, hi] (a container's bounds), keeping the sites `keep` accepts: the fill
+// of any cavity, a cylinder or a mesh.
+LatticeFillResult latticeFill(const Vec3& lo, const Vec3& hi, double siteRadius, int count, const Vec3& down,
+                              unsigned long seed, const SiteFilter& keep);
+int latticeCapacity(const Vec3& lo, const Vec3& hi, double siteRadius, const Vec3& down,
+                    const SiteFilter& keep);
 
 } // namespace pdamp

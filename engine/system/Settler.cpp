@@ -16,7 +16,7 @@ ParticleSet toParticleSet(const BedState& bed, const Vec3& containerPosition, co
   return p;
 }
 
-BedState shakeBed(const BedState& placed, const PairTable& table, const BoxWalls& walls, DemSettings settings,
+BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls, DemSettings settings,
                   const SineMotion& motion, double duration) {
   DemSystem sys(toParticleSet(placed, motion.position(0.0), motion.velocity(0.0)), table, walls, motion,
                 settings);
@@ -31,7 +31,7 @@ BedState shakeBed(const BedState& placed, const PairTable& table, const BoxWalls
   return out;
 }
 
-SettleResult settleBed(const BedState& placed, const PairTable& table, const BoxWalls& walls,
+SettleResult settleBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
                        DemSettings settings, double speedTolerance, double maxTime, double checkInterval) {
   SettleResult res;
   res.state = placed;

@@ -19,13 +19,13 @@ struct SettleResult {
 // Runs until every particle is slower than speedTolerance (checked every checkInterval seconds) or maxTime
 // has passed; throws NumericalError if the bed is still moving at maxTime. Zero gravity: nothing to settle,
 // the state is returned at rest.
-SettleResult settleBed(const BedState& placed, const PairTable& table, const BoxWalls& walls,
+SettleResult settleBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
                        DemSettings settings, double speedTolerance = 2e-3, double maxTime = 1.0,
                        double checkInterval = 2e-3);
 
 // Shakes the bed for `duration` seconds with the container moving by `motion` (compaction by tapping), and
 // returns the state in the container frame (velocities relative to the container).
-BedState shakeBed(const BedState& placed, const PairTable& table, const BoxWalls& walls, DemSettings settings,
+BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls, DemSettings settings,
                   const SineMotion& motion, double duration);
 
 // A ParticleSet in the lab frame from a container-frame bed, with the container at `containerPosition`

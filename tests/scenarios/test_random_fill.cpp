@@ -48,8 +48,10 @@ TEST(RandomFill, FallsBackToOrderedLayersAboveTheLid) {
   // 66 spheres of 5 mm (as many as the ordered layers hold) cannot end below the lid of the 4 cm cube from a
   // random packing: the ordered layers take over, and say so.
   const PreparedBed bed = prepare(66);
-  EXPECT_NE(bed.description.front().find("ordered layers instead"), std::string::npos)
-      << bed.description.front();
+  bool fellBack = false;
+  for (const auto& line : bed.description)
+    fellBack = fellBack || line.find("ordered layers instead") != std::string::npos;
+  EXPECT_TRUE(fellBack) << bed.description.front();
   EXPECT_EQ(bed.state.size(), 66u);
 }
 
