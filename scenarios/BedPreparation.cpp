@@ -147,7 +147,12 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
   const int n = static_cast<int>(group.size());
   double stack = 0.0;
   const std::vector<Vec3> sites = looseSites(region, m.maxRadius, n, s.simulation.seed, stack);
-  if (static_cast<int>(sites.size()) < n) return std::nullopt;
+  if (static_cast<int>(sites.size()) < n) {
+    notes.emplace_back("fill: a loose grid in the cavity holds " + std::to_string(sites.size()) + " of " +
+                       std::to_string(n) +
+                       " spheres and there is no lid to pour above: ordered layers instead");
+    return std::nullopt;
+  }
   SplitMix rng(s.simulation.seed ^ 0x5eedULL);
   BedState loose = placeOnSites(s, m, sites, group, rng);
   settle.friction = FrictionModel::None; // frictionless spheres reach a random close packing
@@ -303,7 +308,8 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
                              settleSettings(4.0 * region.walls.bounds().size().maxCoeff()), bed.description);
     append(placed, part ? *part : orderedBed(s, m, region, group, bed.description));
   }
-  const SettleResult settled = settleBed(placed, m.table, m.walls, settle);
+  // Up to 3 s: spheres lying on others in a curved trough can take a while to roll off and come to rest.
+  const SettleResult settled = settleBed(placed, m.table, m.walls, settle, 2e-3, 3.0);
   bed.state = settled.state;
   char buf[64];
   std::snprintf(buf, sizeof buf, " (dt %.3g s)", settle.dt);

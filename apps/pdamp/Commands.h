@@ -10,5 +10,6 @@ int collideCommand(const std::vector<std::string>& args);
 int corCommand(const std::vector<std::string>& args);
 int showCommand(const std::vector<std::string>& args);
 int designCommand(const std::vector<std::string>& args);
+int meshCommand(const std::vector<std::string>& args);
 
 } // namespace pdamp

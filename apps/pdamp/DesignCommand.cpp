@@ -3,8 +3,8 @@
 #include "analysis/BouncingBed.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/JsonLine.h"
+#include "containers/Capacity.h"
 #include "engine/core/Errors.h"
-#include "engine/system/LatticeFill.h"
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>
@@ -88,29 +88,9 @@ double maxRadius(const Scenario& s) {
   return r;
 }
 
-// N_max when --n-max is not given: the sites of the ordered-layer lattice the bed is placed on (largest
-// radius), an upper bound for a random bed. To be replaced by the fill-simulation estimate
-// estimateCapacity(s) of containers/Capacity.h, in this one line.
-int capacityEstimate(const Scenario& s) {
-  const Vec3 down = s.gravity.norm() > 0.0 ? Vec3(s.gravity.normalized()) : Vec3(0, 0, -1);
-  return latticeCapacity(0.5 * s.container.size, maxRadius(s), down);
-}
-constexpr const char* kCapacitySource = "ordered-layer lattice capacity";
-
-// Inner length of the box along an axis-aligned excitation direction; the container frame is the lab frame.
-double lengthAlongExcitation(const Scenario& s, int& axis) {
-  const Vec3 d = s.excitation.direction.cwiseAbs();
-  d.maxCoeff(&axis);
-  if (std::abs(d[axis] - 1.0) > 1e-9) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "[%.6g, %.6g, %.6g]", s.excitation.direction.x(),
-                  s.excitation.direction.y(), s.excitation.direction.z());
-    throw InputError(s.sourceFile, 0, "excitation.direction",
-                     std::string("pdamp design needs the excitation along a container axis, got ") + buf +
-                         "; the clearance of an oblique direction is not defined yet");
-  }
-  return d.dot(s.container.size);
-}
+// N_max when --n-max is not given: the container's capacity for the largest radius from the densest fill
+// pdamp reaches there (containers/Capacity.h, the ordered layers), an upper bound for a random bed.
+constexpr const char* kCapacitySource = "ordered-layer fill capacity of the container";
 
 struct StrokeRow {
   double stroke, ratio, gamma;
@@ -138,11 +118,14 @@ int designCommand(const std::vector<std::string>& args) {
   const DesignOptions o = parseDesign(args);
   const Scenario s = loadScenarioFile(o.scenario, o.overrides);
 
-  if (s.container.shape != "box")
-    throw InputError(s.sourceFile, 0, "container.shape",
-                     "pdamp design handles box containers only, got '" + s.container.shape + "'");
+  const auto container = makeContainer(s.container, s.sourceFile);
+  // Directions in the container's axes (a rotated container sees gravity and the drive rotated).
+  const Vec3 gravity = s.container.orientation.transpose() * s.gravity;
+  const Vec3 down = gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1);
+  const Vec3 drive = s.container.orientation.transpose() * s.excitation.direction;
   int axis = 0;
-  const double length = lengthAlongExcitation(s, axis);
+  drive.cwiseAbs().maxCoeff(&axis);
+  const double length = container->innerLength(drive);
   BouncingBedInput in;
   for (const auto& g : s.particles) {
     in.n += g.count;
@@ -150,7 +133,7 @@ int designCommand(const std::vector<std::string>& args) {
         g.count * 4.0 / 3.0 * kPi * g.radius * g.radius * g.radius * s.materials.at(g.material).density;
   }
   in.length = length;
-  in.nMax = o.nMax ? *o.nMax : capacityEstimate(s);
+  in.nMax = o.nMax ? *o.nMax : capacity(*container, maxRadius(s), down);
   const std::string nMaxSource = o.nMax ? "--n-max" : kCapacitySource;
   if (in.nMax <= 0)
     throw InputError(s.sourceFile, 0, "particles",

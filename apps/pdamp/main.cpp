@@ -21,7 +21,9 @@ void usage(std::FILE* out) {
       "  cor --sphere S235 --radius R --against S235|AL6060|rigid --velocities LO:HI:N --out FILE.csv\n"
       "      [--refinement F]  restitution e(v) by the axisymmetric impact FEA\n"
       "  design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set KEY=VALUE]... [--json]\n"
-      "      bouncing-bed design rule: clearance, optimal stroke, loss at the optimum, eta* against stroke\n",
+      "      bouncing-bed design rule: clearance, optimal stroke, loss at the optimum, eta* against stroke\n"
+      "  mesh export SCENARIO.yaml OUT.stl [--units m|mm|in] [--ascii] [--outward] [--lab] [--set KEY=VALUE]...\n"
+      "      write the container the scenario builds (container frame; --lab: as it sits in the lab)\n",
       out);
 }
 
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
     if (cmd == "cor") return pdamp::corCommand(args);
     if (cmd == "show") return pdamp::showCommand(args);
     if (cmd == "design") return pdamp::designCommand(args);
+    if (cmd == "mesh") return pdamp::meshCommand(args);
     std::fprintf(stderr, "pdamp: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;

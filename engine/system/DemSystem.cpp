@@ -243,6 +243,13 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
     force[i] = p.mass[i] * g;
     if constexpr (F != FrictionModel::None) torque[i].setZero();
   }
+  if (settings_.settlingDrag > 0.0) {
+    const double c = settings_.settlingDrag;
+    for (std::size_t i = 0; i < n; ++i) {
+      force[i] -= c * p.mass[i] * v[i];
+      if constexpr (F != FrictionModel::None) torque[i] -= c * p.inertia[i] * w[i];
+    }
+  }
   refreshPairs();
 
   double normalPower = 0.0, frictionPower = 0.0;

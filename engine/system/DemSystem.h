@@ -35,6 +35,10 @@ struct DemSettings {
   Vec3 gravity = Vec3(0, 0, -9.81);
   double skin = 0.0;             // Verlet skin [m]; 0 picks 0.1 x the smallest radius
   double maxOverlapRatio = 0.05; // overlap / R* beyond which the run stops (time step too large)
+  // Viscous drag on every particle, -c m v [1/s]: for bringing a bed to rest only (a sphere rolling in a
+  // curved trough loses nothing to contact damping and would rock for ever). Not in the energy ledger; zero
+  // in every measured run.
+  double settlingDrag = 0.0;
 };
 
 class DemSystem {

@@ -14,16 +14,19 @@ namespace {
 
 constexpr double kTol = 1e-9; // relative slack so a sphere exactly fitting a wall is kept
 
-// Grid coordinates along one axis: first at lo, pitch 2r, last <= hi; or, centred, shifted by half the room
-// left over so the grid sits symmetrically (a curved cavity holds more of a grid centred on its axis).
-std::vector<double> gridLine(double lo, double hi, double r, bool centred = false) {
+// Grid coordinates along one axis: first at lo + shift, pitch 2r, last <= hi.
+std::vector<double> gridLine(double lo, double hi, double r, double shift = 0.0) {
   std::vector<double> out;
-  for (double u = lo; u <= hi + kTol * r; u += 2.0 * r) out.push_back(u);
-  if (centred && !out.empty()) {
-    const double shift = 0.5 * std::max(0.0, hi - out.back());
-    for (double& u : out) u += shift;
-  }
+  for (double u = lo + shift; u <= hi + kTol * r; u += 2.0 * r) out.push_back(u);
   return out;
+}
+
+// The shift that centres the A grid in [lo + r, hi - r] (half the room a wall-started grid leaves over): a
+// curved cavity holds more of a grid centred on its axis. The B grid takes the same shift, so it stays in the
+// hollows of A.
+double centringShift(double lo, double hi, double r) {
+  const std::vector<double> line = gridLine(lo + r, hi - r, r);
+  return line.empty() ? 0.0 : 0.5 * std::max(0.0, (hi - r) - line.back());
 }
 
 struct Lattice {
@@ -43,10 +46,12 @@ Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down,
   L.c = (L.axis + 2) % 3;
   // A box's lattice starts at its walls; a filtered (curved or meshed) cavity's is centred in its bounds.
   const bool centred = static_cast<bool>(keep);
-  const std::vector<double> aB = gridLine(lo[L.b] + r, hi[L.b] - r, r, centred);
-  const std::vector<double> aC = gridLine(lo[L.c] + r, hi[L.c] - r, r, centred);
-  const std::vector<double> bB = gridLine(lo[L.b] + 2.0 * r, hi[L.b] - r, r, centred);
-  const std::vector<double> bC = gridLine(lo[L.c] + 2.0 * r, hi[L.c] - r, r, centred);
+  const double sB = centred ? centringShift(lo[L.b], hi[L.b], r) : 0.0;
+  const double sC = centred ? centringShift(lo[L.c], hi[L.c], r) : 0.0;
+  const std::vector<double> aB = gridLine(lo[L.b] + r, hi[L.b] - r, r, sB);
+  const std::vector<double> aC = gridLine(lo[L.c] + r, hi[L.c] - r, r, sC);
+  const std::vector<double> bB = gridLine(lo[L.b] + 2.0 * r, hi[L.b] - r, r, sB);
+  const std::vector<double> bC = gridLine(lo[L.c] + 2.0 * r, hi[L.c] - r, r, sC);
   if (aB.empty() || aC.empty()) return L; // narrower than one sphere
   // Hollow layers only where they exist; otherwise square layers stack directly (pitch 2r).
   const bool hollow = !bB.empty() && !bC.empty();

@@ -8,6 +8,10 @@
 
 namespace pdamp {
 
+namespace {
+constexpr double kSettlingDrag = 20.0; // [1/s]
+} // namespace
+
 ParticleSet toParticleSet(const BedState& bed, const Vec3& containerPosition, const Vec3& containerVelocity) {
   ParticleSet p;
   for (std::size_t i = 0; i < bed.size(); ++i)
@@ -16,8 +20,8 @@ ParticleSet toParticleSet(const BedState& bed, const Vec3& containerPosition, co
   return p;
 }
 
-BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls, DemSettings settings,
-                  const SineMotion& motion, double duration) {
+BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
+                  DemSettings settings, const SineMotion& motion, double duration) {
   DemSystem sys(toParticleSet(placed, motion.position(0.0), motion.velocity(0.0)), table, walls, motion,
                 settings);
   sys.run(std::lround(duration / settings.dt));
@@ -41,14 +45,22 @@ SettleResult settleBed(const BedState& placed, const PairTable& table, const Con
     res.description = "zero gravity: bed left as placed, at rest";
     return res;
   }
+  // A light drag (time constant 50 ms) ends motions that contacts do not damp: spheres rolling in a curved
+  // trough, or sliding frictionless in a single layer. It acts only while settling.
+  settings.settlingDrag = std::max(settings.settlingDrag, kSettlingDrag);
   DemSystem sys(toParticleSet(placed, Vec3::Zero(), Vec3::Zero()), table, walls, SineMotion(), settings);
   const long chunk = std::max(1L, std::lround(checkInterval / settings.dt));
   double maxSpeed = 0.0;
+  // At rest means slow at kQuietChecks checks in a row: a sphere rocking in a curved or tilted cavity is
+  // momentarily still at every turning point.
+  constexpr int kQuietChecks = 5;
+  int quiet = 0;
   while (true) {
     sys.run(chunk);
     maxSpeed = 0.0;
     for (const Vec3& v : sys.particles().v) maxSpeed = std::max(maxSpeed, v.norm());
-    if (maxSpeed < speedTolerance) break;
+    quiet = maxSpeed < speedTolerance ? quiet + 1 : 0;
+    if (quiet >= kQuietChecks) break;
     if (sys.time() >= maxTime) {
       char buf[256];
       std::snprintf(

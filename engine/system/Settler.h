@@ -16,7 +16,8 @@ struct SettleResult {
   std::string description;
 };
 
-// Runs until every particle is slower than speedTolerance (checked every checkInterval seconds) or maxTime
+// Runs until every particle is slower than speedTolerance at five checks in a row (one every checkInterval
+// seconds) or maxTime
 // has passed; throws NumericalError if the bed is still moving at maxTime. Zero gravity: nothing to settle,
 // the state is returned at rest.
 SettleResult settleBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
@@ -25,8 +26,8 @@ SettleResult settleBed(const BedState& placed, const PairTable& table, const Con
 
 // Shakes the bed for `duration` seconds with the container moving by `motion` (compaction by tapping), and
 // returns the state in the container frame (velocities relative to the container).
-BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls, DemSettings settings,
-                  const SineMotion& motion, double duration);
+BedState shakeBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
+                  DemSettings settings, const SineMotion& motion, double duration);
 
 // A ParticleSet in the lab frame from a container-frame bed, with the container at `containerPosition`
 // moving at `containerVelocity` (the bed is given that velocity on top of its own).
