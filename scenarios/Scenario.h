@@ -96,9 +96,23 @@ struct ExcitationSpec {
   double amplitude = 0.0; // X [m]
 };
 
+// One axis of a study (`sweep:`): a scenario key and the values it takes, or named variants that each set
+// several keys. Every value is applied like `--set KEY=VALUE`, so it is validated like the file.
+struct SweepValue {
+  std::string label;                  // "x45", "[0, 0, -9.81]", or the variant's name
+  std::vector<std::string> overrides; // KEY=VALUE (YAML flow text), one per key the value sets
+  std::string json;                   // the value(s) as JSON, for the results' case parameters
+};
+struct SweepAxis {
+  std::string key; // the dotted key, or "variants"
+  int line = 0;    // where it is written
+  std::vector<SweepValue> values;
+};
+
 struct SimulationSpec {
   int periods = 25;
   int discardPeriods = 5;
+  int realisations = 1; // independently filled beds (seeds seed, seed + 1, ...) per excitation point
   IntegratorKind integrator = IntegratorKind::Gear5;
   std::optional<double> dt; // empty: `dt: auto`
   unsigned long seed = 1;
@@ -122,7 +136,9 @@ struct Scenario {
   std::vector<ParticleGroupSpec> particles;
   std::map<std::string, Material> materials;
   ContactSpec contact;
-  ExcitationSpec excitation;
+  ExcitationSpec excitation;         // the first point (the only one without grid or points)
+  std::vector<ExcitationSpec> points; // every excitation point, in grid order (frequency fastest)
+  std::vector<SweepAxis> sweep;       // study axes; empty: one case
   Vec3 gravity = Vec3(0, 0, -9.81);
   SimulationSpec simulation;
   InitialStateSpec initialState;

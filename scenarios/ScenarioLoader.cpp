@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -233,14 +234,16 @@ public:
   Scenario build(const YAML::Node& rootNode) {
     const Entry root{rootNode, "", lineOf(rootNode)};
     requireMap(root, {"name", "container", "particles", "materials", "contact", "excitation", "gravity",
-                      "simulation", "initial_state"});
+                      "simulation", "initial_state", "sweep"});
     Scenario s;
     s.name = text(require(root, "name"));
     s.materials = materials(require(root, "materials"));
     s.container = container(require(root, "container"), s.materials);
     s.particles = particles(require(root, "particles"), s.materials);
     if (auto e = find(root, "contact")) s.contact = contact(*e, s.materials);
-    s.excitation = excitation(require(root, "excitation"));
+    s.points = excitationPoints(require(root, "excitation"));
+    s.excitation = s.points.front();
+    if (auto e = find(root, "sweep")) s.sweep = sweep(*e);
     if (auto e = find(root, "gravity")) s.gravity = vec3(*e, "a number", [](double) { return true; });
     if (auto e = find(root, "simulation")) s.simulation = simulation(*e);
     if (auto e = find(root, "initial_state")) s.initialState = initialState(*e);
@@ -625,14 +628,181 @@ private:
     return c;
   }
 
-  ExcitationSpec excitation(const Entry& e) const {
-    requireMap(e, {"direction", "frequency_hz", "gamma", "amplitude_m"});
-    ExcitationSpec x;
+  // excitation: one point {frequency_hz, gamma | amplitude_m}, a grid {frequency_hz: AXIS, gamma | amplitude_m:
+  // AXIS} or a list of points; the direction is shared.
+  std::vector<ExcitationSpec> excitationPoints(const Entry& e) const {
+    requireMap(e, {"direction", "frequency_hz", "gamma", "amplitude_m", "grid", "points"});
+    Vec3 direction(1, 0, 0);
     if (auto d = find(e, "direction")) {
       const Vec3 dir = vec3(*d, "a number", [](double) { return true; });
       if (!(dir.norm() > 0)) failValue(*d, "must not be the zero vector");
-      x.direction = dir.normalized();
+      direction = dir.normalized();
     }
+    const auto grid = find(e, "grid");
+    const auto points = find(e, "points");
+    const bool single = find(e, "frequency_hz") || find(e, "gamma") || find(e, "amplitude_m");
+    if ((grid ? 1 : 0) + (points ? 1 : 0) + (single ? 1 : 0) != 1)
+      fail(e.line, e.key,
+           "give exactly one of: frequency_hz with gamma or amplitude_m (one point), grid: {frequency_hz, gamma "
+           "| amplitude_m}, or points: [...]");
+    std::vector<ExcitationSpec> out;
+    if (single) {
+      out.push_back(excitation(e, direction));
+    } else if (grid) {
+      requireMap(*grid, {"frequency_hz", "gamma", "amplitude_m"});
+      const std::vector<double> f = gridAxis(require(*grid, "frequency_hz"), "a frequency > 0 [Hz]");
+      const auto g = find(*grid, "gamma");
+      const auto a = find(*grid, "amplitude_m");
+      if ((g ? 1 : 0) + (a ? 1 : 0) != 1)
+        fail(grid->line, grid->key, "needs exactly one of gamma or amplitude_m beside frequency_hz");
+      const std::vector<double> second = gridAxis(g ? *g : *a, g ? "a Gamma > 0" : "an amplitude > 0 [m]");
+      for (double v : second)
+        for (double hz : f) out.push_back(excitationPoint(direction, hz, g ? v : 0.0, g ? 0.0 : v));
+    } else {
+      if (!points->node.IsSequence() || points->node.size() == 0)
+        failValue(*points, "must be a non-empty list of {frequency_hz, gamma | amplitude_m}, got " +
+                               (points->node.IsSequence() ? std::string("an empty list") : describe(points->node)));
+      for (std::size_t i = 0; i < points->node.size(); ++i) {
+        const YAML::Node item = points->node[i];
+        const Entry p{item, join(points->key, std::to_string(i)), lineOf(item)};
+        requireMap(p, {"frequency_hz", "gamma", "amplitude_m"});
+        out.push_back(excitation(p, direction));
+      }
+    }
+    return out;
+  }
+
+  static ExcitationSpec excitationPoint(const Vec3& direction, double hz, double gamma, double amplitude) {
+    ExcitationSpec x;
+    x.direction = direction;
+    x.frequencyHz = hz;
+    const double omega = 2.0 * std::numbers::pi * hz;
+    x.gamma = gamma > 0 ? gamma : amplitude * omega * omega / kStandardGravity;
+    x.amplitude = gamma > 0 ? gamma * kStandardGravity / (omega * omega) : amplitude;
+    return x;
+  }
+
+  // A grid axis: {from, to, count, spacing: log | linear} or an explicit list of values.
+  std::vector<double> gridAxis(const Entry& e, const std::string& what) const {
+    auto positive = [](double v) { return v > 0; };
+    std::vector<double> out;
+    if (e.node.IsSequence()) {
+      if (e.node.size() == 0) failValue(e, "is an empty list: a grid axis needs at least one value");
+      for (std::size_t i = 0; i < e.node.size(); ++i) {
+        const YAML::Node item = e.node[i];
+        out.push_back(number(Entry{item, join(e.key, std::to_string(i)), lineOf(item)}, what, positive));
+      }
+      return out;
+    }
+    if (!e.node.IsMap())
+      failValue(e, "must be {from, to, count, spacing: log | linear} or a list of values, got " + describe(e.node));
+    requireMap(e, {"from", "to", "count", "spacing"});
+    const double from = number(require(e, "from"), what, positive);
+    const Entry toEntry = require(e, "to");
+    const double to = number(toEntry, what, positive);
+    if (to < from) failValue(toEntry, "must not be below from (" + describe(require(e, "from").node) + ")");
+    const Entry countEntry = require(e, "count");
+    const int count = integer(countEntry, "an integer >= 1 (an empty grid has no points)",
+                              [](long long x) { return x >= 1; });
+    if (count == 1 && to != from) failValue(countEntry, "is 1, so from and to must be equal");
+    bool log = true;
+    if (auto sp = find(e, "spacing")) log = choice(*sp, {"log", "linear"}) == "log";
+    for (int k = 0; k < count; ++k) {
+      const double t = count == 1 ? 0.0 : static_cast<double>(k) / (count - 1);
+      out.push_back(log ? from * std::pow(to / from, t) : from + (to - from) * t);
+    }
+    out.back() = to; // exact end point
+    return out;
+  }
+
+  // sweep: {KEY: [values...], ..., variants: {NAME: {KEY: VALUE, ...}, ...}}
+  std::vector<SweepAxis> sweep(const Entry& e) const {
+    if (!e.node.IsMap() || e.node.size() == 0)
+      failValue(e, "must be a map of scenario keys to lists of values (or variants: {NAME: {KEY: VALUE}}), got " +
+                       (e.node.IsMap() ? std::string("an empty map") : describe(e.node)));
+    std::vector<SweepAxis> axes;
+    std::set<std::string> seen;
+    for (const auto& kv : e.node) {
+      if (!kv.first.IsScalar()) fail(lineOf(kv.first), e.key, "keys must be dotted scenario keys");
+      const std::string key = kv.first.Scalar();
+      const Entry values{kv.second, join(e.key, key), lineOf(kv.first)};
+      if (!seen.insert(key).second) fail(values.line, values.key, "duplicate sweep key '" + key + "'");
+      SweepAxis axis;
+      axis.key = key;
+      axis.line = values.line;
+      if (key == "variants") {
+        if (!values.node.IsMap() || values.node.size() == 0)
+          failValue(values, "must be a non-empty map of variant names to maps of KEY: VALUE");
+        for (const auto& v : values.node) {
+          const Entry variant{v.second, join(values.key, v.first.Scalar()), lineOf(v.first)};
+          if (!variant.node.IsMap() || variant.node.size() == 0)
+            failValue(variant, "a variant must be a non-empty map of scenario keys to values");
+          SweepValue value;
+          value.label = v.first.Scalar();
+          JsonText json;
+          for (const auto& setting : variant.node) {
+            checkSweepKey(Entry{setting.second, join(variant.key, setting.first.Scalar()), lineOf(setting.first)},
+                          setting.first.Scalar());
+            value.overrides.push_back(setting.first.Scalar() + "=" + flowText(setting.second));
+            json.add(setting.first.Scalar(), flowText(setting.second));
+          }
+          value.json = json.str();
+          axis.values.push_back(value);
+        }
+      } else {
+        checkSweepKey(values, key);
+        if (!values.node.IsSequence() || values.node.size() == 0)
+          failValue(values, "must be a non-empty list of the values '" + key + "' takes, got " +
+                                (values.node.IsSequence() ? std::string("an empty list") : describe(values.node)));
+        for (std::size_t i = 0; i < values.node.size(); ++i) {
+          const std::string text = flowText(values.node[i]);
+          JsonText json;
+          json.add(key, text);
+          axis.values.push_back({text, {key + "=" + text}, json.str()});
+        }
+      }
+      axes.push_back(axis);
+    }
+    return axes;
+  }
+
+  // Keys a sweep may not touch: the scenario's identity and the sweep itself.
+  void checkSweepKey(const Entry& e, const std::string& key) const {
+    if (key.empty() || key == "name" || key == "sweep" || key.rfind("sweep.", 0) == 0)
+      fail(e.line, e.key, "a sweep cannot set '" + key + "'; sweep scenario keys such as gravity or container.size");
+  }
+
+  // A YAML value as one line of flow text (for the override and the case label).
+  static std::string flowText(const YAML::Node& node) {
+    YAML::Emitter out;
+    out << YAML::Flow;
+    emitNode(out, node);
+    return out.c_str();
+  }
+
+  // A JSON object of swept keys to their values (YAML flow text is JSON for numbers and lists; names are
+  // quoted, and so are maps, whose flow YAML is not JSON).
+  struct JsonText {
+    std::string body;
+    void add(const std::string& key, const std::string& yaml) {
+      const bool plain = !yaml.empty() && (yaml[0] == '[' || yaml[0] == '-' || std::isdigit(static_cast<unsigned char>(yaml[0])));
+      std::string value = plain ? yaml : quote(yaml);
+      body += (body.empty() ? "" : ", ") + quote(key) + ": " + value;
+    }
+    static std::string quote(const std::string& t) {
+      std::string q = "\"";
+      for (char c : t) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+      }
+      return q + "\"";
+    }
+    std::string str() const { return "{" + body + "}"; }
+  };
+
+  ExcitationSpec excitation(const Entry& e, const Vec3& direction) const {
+    ExcitationSpec x;
+    x.direction = direction;
     x.frequencyHz = number(require(e, "frequency_hz"), "a number > 0 [Hz]", [](double v) { return v > 0; });
     const std::optional<Entry> gamma = find(e, "gamma");
     const std::optional<Entry> amplitude = find(e, "amplitude_m");
@@ -652,8 +822,11 @@ private:
   }
 
   SimulationSpec simulation(const Entry& e) const {
-    requireMap(e, {"periods", "discard_periods", "integrator", "dt", "seed"});
+    requireMap(e, {"periods", "discard_periods", "integrator", "dt", "seed", "realisations"});
     SimulationSpec s;
+    if (auto r = find(e, "realisations"))
+      s.realisations = integer(*r, "an integer >= 1 (independently filled beds per point)",
+                               [](long long x) { return x >= 1; });
     if (auto p = find(e, "periods"))
       s.periods = integer(*p, "an integer >= 1", [](long long x) { return x >= 1; });
     if (auto d = find(e, "discard_periods")) {
