@@ -1,6 +1,7 @@
 // Whole-point benchmark of the paper's validation case (scenarios/baseline.yaml): wall time, steps, us per
 // step, ns per particle-step and per contact evaluation; median of 5 runs, for `dt: auto` and for a fixed
-// dt = 1e-6 s. The settled bed is prepared once and excluded from the timings (a sweep reuses it too).
+// dt = 1e-6 s; then analytic against mesh walls. The settled bed is prepared once and excluded from the
+// timings (a sweep reuses it too).
 //
 //   build/bench/bench_baseline [runs]
 #include "scenarios/BedPreparation.h"
@@ -47,11 +48,37 @@ void benchmark(const char* label, const std::vector<std::string>& overrides, int
               *std::min_element(wall.begin(), wall.end()));
 }
 
+// The same point with analytic walls and with the box as a 12-triangle mesh (walls: mesh), from the same bed,
+// the two interleaved run by run so that machine load hits both alike; the ratio of the medians.
+void wallsRatio(int runs) {
+  const Scenario s = loadScenarioFile(std::string(PDAMP_SOURCE_DIR) + "/scenarios/baseline.yaml", {});
+  const ModelSetup analytic = makeModelSetup(s);
+  ModelSetup meshed = analytic;
+  meshed.walls = analytic.container->walls(WallMode::Mesh);
+  const PreparedBed bed = prepareBed(s, analytic);
+  std::vector<double> a, b;
+  double etaA = 0, etaB = 0;
+  for (int k = 0; k < runs; ++k) {
+    for (int which = 0; which < 2; ++which) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const PointResult r = simulatePoint(s, which == 0 ? analytic : meshed, bed.state, s.excitation);
+      const double us = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                        static_cast<double>(r.steps);
+      (which == 0 ? a : b).push_back(us);
+      (which == 0 ? etaA : etaB) = r.metrics.etaStar;
+    }
+  }
+  std::printf("walls      analytic %.3f us/step, mesh %.3f us/step: mesh / analytic = %.2f (median of %d "
+              "interleaved runs; eta* %.4f and %.4f)\n",
+              median(a), median(b), median(b) / median(a), runs, etaA, etaB);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   benchmark("dt auto", {}, runs);
   benchmark("dt 1e-6", {"simulation.dt=1e-6"}, runs);
+  wallsRatio(runs);
   return 0;
 }

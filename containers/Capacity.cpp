@@ -20,8 +20,12 @@ int capacity(const Container& container, double radius, const Vec3& down) {
 
 ClearanceEstimate clearanceEstimate(const Container& container, int count, double radius, const Vec3& down,
                                     const Vec3& excitation) {
+  return clearanceEstimate(container, count, capacity(container, radius, down), excitation);
+}
+
+ClearanceEstimate clearanceEstimate(const Container& container, int count, int nMax, const Vec3& excitation) {
   ClearanceEstimate c;
-  c.nMax = capacity(container, radius, down);
+  c.nMax = nMax;
   c.fillRatio = c.nMax > 0 ? static_cast<double>(count) / c.nMax : 0.0;
   c.kappa = 1.0 - c.fillRatio;
   c.length = container.innerLength(excitation.normalized());

@@ -18,5 +18,7 @@ struct ClearanceEstimate {
 };
 ClearanceEstimate clearanceEstimate(const Container& container, int count, double radius, const Vec3& down,
                                     const Vec3& excitation);
+// The same with N_max known (e.g. from the bed preparation).
+ClearanceEstimate clearanceEstimate(const Container& container, int count, int nMax, const Vec3& excitation);
 
 } // namespace pdamp
