@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev     # scenario files
   libgtest-dev        # tests
   libbenchmark-dev    # bench/
+  libopenmpi-dev openmpi-bin # mpirun -np K pdamp run (optional at build time; tests use 2 ranks)
 )
 
 missing=()
