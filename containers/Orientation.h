@@ -13,7 +13,8 @@ namespace pdamp {
 
 // The paper's three rotated cubes (Sect. 4.2, Fig. 16):
 //   x45:    45 deg about the lab x axis (the excitation direction);
-//   y45:    45 deg about the lab y axis, so that one cube edge points along x;
+//   y45:    45 deg about the lab y axis: the x-z section becomes a diamond whose corner (an edge parallel
+//           to y) leads along x, and the drive runs along a face diagonal (L = 56.6 mm in the 4 cm cube);
 //   corner: a body diagonal along x: Ry(atan(1/sqrt 2)) Rz(-45 deg), taking the container's (1, 1, 1) to x.
 // Throws InputError (key `key`) for an unknown name, listing the names.
 Mat3 orientationPreset(std::string_view name, const std::string& file = "", int line = 0,

@@ -209,12 +209,14 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
             break;
           }
         }
-        msg << topo.boundaryEdgeCount() << " edges belong to one triangle only (holes), e.g. the edge from "
+        msg << topo.boundaryEdgeCount() << (topo.boundaryEdgeCount() == 1 ? " edge belongs" : " edges belong")
+            << " to one triangle only (holes), e.g. the edge from "
             << formatPoint(mesh.vertex(open->v0)) << " to " << formatPoint(mesh.vertex(open->v1));
       }
       if (topo.nonManifoldEdgeCount() > 0) {
         msg << (topo.boundaryEdgeCount() > 0 ? "; " : "") << topo.nonManifoldEdgeCount()
-            << " edges are shared by more than two triangles (duplicate or touching faces)";
+            << (topo.nonManifoldEdgeCount() == 1 ? " edge is" : " edges are")
+            << " shared by more than two triangles (duplicate or touching faces)";
       }
       msg << ". A container must be a closed surface: close it in the CAD tool or a mesh repair tool and "
              "export again";

@@ -202,7 +202,7 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
       SettleResult pressed;
       try {
         pressed = settleBed(bed, m.table, region.withLid(region.floor - region.downSign * level), settle,
-                            2e-3, 0.5);
+                            2e-3, 2.0);
       } catch (const NumericalError&) {
         // A bed that keeps moving under the lid is jammed against it: too full for a random packing.
         notes.emplace_back("fill: the lid could not press the random packing below " +

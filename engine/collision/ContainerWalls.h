@@ -5,9 +5,8 @@
 //             inserts divide it (a particle stays in the compartment it starts in, so it only ever meets
 //             that compartment's six planes);
 //   Cylinder: the analytic curved wall and two caps;
-//   Mesh:     triangles, with Bullet's BVH for candidates and the sphere-triangle narrowphase (any cavity,
-//   and
-//             every primitive when `walls: mesh` forces the mesh path).
+//   Mesh:     triangles, with Bullet's BVH for candidates and the sphere-triangle narrowphase (any
+//             cavity, and every primitive when `walls: mesh` forces the mesh path).
 // The container frame translates with the drive but never rotates (a rotated container is simulated in its
 // own axes, with gravity and the drive rotated into them), so every wall moves with the container velocity.
 #include "engine/collision/BoxWalls.h"

@@ -17,9 +17,8 @@ struct SettleResult {
 };
 
 // Runs until every particle is slower than speedTolerance at five checks in a row (one every checkInterval
-// seconds) or maxTime
-// has passed; throws NumericalError if the bed is still moving at maxTime. Zero gravity: nothing to settle,
-// the state is returned at rest.
+// seconds) or maxTime has passed; throws NumericalError if the bed is still moving at maxTime. Zero gravity:
+// nothing to settle, the state is returned at rest.
 SettleResult settleBed(const BedState& placed, const PairTable& table, const ContainerWalls& walls,
                        DemSettings settings, double speedTolerance = 2e-3, double maxTime = 1.0,
                        double checkInterval = 2e-3);

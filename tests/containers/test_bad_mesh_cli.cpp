@@ -202,7 +202,7 @@ TEST_F(BadMeshCli, TwoCubesSharingAnEdgeAreRefused) {
   pair.insert(pair.end(), other.begin(), other.end());
   writeStl(dir_ / "edge_pair.stl", pair);
   expectRefused("non-manifold", "edge_pair.stl", "mm",
-                {"the surface is not watertight", "edges are shared by more than two triangles"});
+                {"the surface is not watertight", "shared by more than two triangles"});
 }
 
 TEST_F(BadMeshCli, NonOrientableSurfaceIsRefused) {
