@@ -160,6 +160,31 @@ void setDoubleAttr(hid_t obj, const char* name, double v, const std::string& pat
   setAttr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v, path);
 }
 
+// A new f64 (3) attribute.
+void setVec3Attr(hid_t obj, const char* name, const Vec3& v, const std::string& path) {
+  const std::string what = std::string("cannot write attribute '") + name + "'";
+  const hsize_t dims[1] = {3};
+  const Hid space = simpleSpace(1, dims, nullptr, path);
+  const Hid attr =
+      own(H5Acreate2(obj, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, path, what);
+  const double buf[3] = {v.x(), v.y(), v.z()};
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, buf), path, what);
+}
+
+// An f64 (3) attribute; nothing if absent or of another shape or type.
+std::optional<Vec3> getVec3Attr(hid_t obj, const char* name, const std::string& path) {
+  if (H5Aexists(obj, name) <= 0) return std::nullopt;
+  const std::string what = std::string("cannot read attribute '") + name + "'";
+  const Hid attr = own(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, path, what);
+  const Hid space = own(H5Aget_space(attr.get()), H5Sclose, path, what);
+  const Hid type = own(H5Aget_type(attr.get()), H5Tclose, path, what);
+  if (H5Sget_simple_extent_npoints(space.get()) != 3 || H5Tget_class(type.get()) != H5T_FLOAT)
+    return std::nullopt;
+  double buf[3] = {0, 0, 0};
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, buf), path, what);
+  return Vec3(buf[0], buf[1], buf[2]);
+}
+
 // Opens attribute `name` and returns its type class, or nothing if absent or not scalar.
 std::optional<std::pair<Hid, H5T_class_t>> openScalarAttr(hid_t obj, const char* name,
                                                           const std::string& path) {
@@ -302,9 +327,12 @@ void readRows(hid_t group, const char* name, hsize_t rows, hsize_t cols, hid_t m
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Fixed-size arrays (series, snapshots): chunked and compressed when the deflate filter is available.
+// Fixed-size arrays (series, snapshots): chunked and compressed when the deflate filter is available, unless
+// they are small: a chunked dataset's index and filter headers cost several kB, more than a small array
+// (a snapshot of 58 spheres grew the file by 24 kB chunked, 7 kB contiguous).
 
 constexpr hsize_t kArrayChunkRows = 8192;
+constexpr hsize_t kMinChunkedValues = 1024;
 
 void writeArray(hid_t group, const char* name, const double* data, hsize_t rows, hsize_t cols,
                 const char* units, const std::string& path) {
@@ -313,7 +341,7 @@ void writeArray(hid_t group, const char* name, const double* data, hsize_t rows,
   const hsize_t dims[2] = {rows, cols};
   const Hid space = simpleSpace(rank, dims, nullptr, path);
   const Hid dcpl = own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, what);
-  if (rows > 0) {
+  if (rows * cols >= kMinChunkedValues) {
     const hsize_t chunk[2] = {std::min(rows, kArrayChunkRows), cols};
     check(H5Pset_chunk(dcpl.get(), rank, chunk), path, what);
     if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
@@ -345,6 +373,38 @@ std::optional<std::vector<double>> readArray(hid_t group, const char* name, hsiz
   std::vector<double> v(dims[0] * cols);
   if (!v.empty())
     check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path, what);
+  return v;
+}
+
+// The int32 counterpart of writeArray (vertex indices).
+void writeIntArray(hid_t group, const char* name, const int* data, hsize_t rows, hsize_t cols,
+                   const std::string& path) {
+  const std::string what = std::string("cannot write dataset ") + name;
+  const int rank = cols > 1 ? 2 : 1;
+  const hsize_t dims[2] = {rows, cols};
+  const Hid space = simpleSpace(rank, dims, nullptr, path);
+  const Hid ds =
+      own(H5Dcreate2(group, name, H5T_STD_I32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+          H5Dclose, path, what);
+  if (rows > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, what);
+}
+
+std::vector<int> readIntArray(hid_t group, const char* name, hsize_t cols, const std::string& path,
+                              const std::string& where) {
+  if (!linkExists(group, name))
+    throw InputError(path, 0, "", "damaged results file: " + where + "/" + name + " is missing");
+  const std::string what = "cannot read dataset " + where + "/" + name;
+  const Hid ds = own(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, path, what);
+  const Hid space = own(H5Dget_space(ds.get()), H5Sclose, path, what);
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 2)
+    throw InputError(path, 0, "", "damaged results file: " + where + "/" + name + " has the wrong shape");
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (dims[1] != cols)
+    throw InputError(path, 0, "", "damaged results file: " + where + "/" + name + " has the wrong shape");
+  std::vector<int> v(dims[0] * cols);
+  if (!v.empty())
+    check(H5Dread(ds.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path, what);
   return v;
 }
 
@@ -387,6 +447,16 @@ constexpr std::array<SnapshotVectors, 3> kSnapshotVectors{{
     {"relative_velocity_m_s", &ParticleSnapshot::relativeVelocity},
 }};
 
+// The optional per-particle scalars (radius_m, always present, is handled on its own).
+struct SnapshotScalars {
+  const char* name;
+  std::vector<double> ParticleSnapshot::*member;
+};
+constexpr std::array<SnapshotScalars, 2> kSnapshotScalars{{
+    {"speed_ratio", &ParticleSnapshot::speedRatio},
+    {"relative_speed_ratio", &ParticleSnapshot::relativeSpeedRatio},
+}};
+
 Hid openGroup(hid_t parent, const std::string& name, const std::string& path) {
   return own(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, path, "cannot open group " + name);
 }
@@ -425,6 +495,7 @@ struct ResultsWriter::Impl {
   bool open = false;
   std::set<std::size_t> seriesWritten;
   std::map<std::size_t, std::size_t> snapshots; // point -> snapshots written
+  bool surfaceWritten = false;
 
   void requireOpen() const {
     if (!open) throw std::logic_error("ResultsWriter: " + path + " is already closed");
@@ -484,6 +555,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& heade
   setStringAttr(root, "scenario_name", header.scenarioName, path);
   setStringAttr(root, "scenario_file", header.scenarioFile, path);
   setStringAttr(root, "scenario_text", header.scenarioText, path);
+  setVec3Attr(root, "gravity_m_s2", header.gravity, path);
   setStringAttr(root, "created_utc", utcNow(), path);
   setStringAttr(root, "status", "running", path);
   setIntAttr(root, "complete", 0, path);
@@ -562,34 +634,76 @@ void ResultsWriter::writeSeries(std::size_t index, const PointSeries& series) {
 }
 
 void ResultsWriter::writeSnapshot(std::size_t index, const ParticleSnapshot& snapshot) {
+  writeSnapshots(index, std::span(&snapshot, 1));
+}
+
+void ResultsWriter::writeSnapshots(std::size_t index, std::span<const ParticleSnapshot> snapshots) {
   Impl& w = *impl_;
   w.requireOpen();
   w.requirePoint(index);
-  const std::size_t n = snapshot.position.size();
-  auto lengthCheck = [&](const char* name, std::size_t m, bool optional) {
-    if (m != n && !(optional && m == 0))
-      throw std::invalid_argument(std::string("ResultsWriter: snapshot ") + name + " has " +
-                                  std::to_string(m) + " entries, position has " + std::to_string(n));
-  };
-  lengthCheck("radius", snapshot.radius.size(), false);
-  lengthCheck("velocity", snapshot.velocity.size(), true);
-  lengthCheck("relativeVelocity", snapshot.relativeVelocity.size(), true);
+  // All checked before any is written, so a bad one leaves no partial batch.
+  for (const ParticleSnapshot& snapshot : snapshots) {
+    const std::size_t n = snapshot.position.size();
+    auto lengthCheck = [&](const char* name, std::size_t m, bool optional) {
+      if (m != n && !(optional && m == 0))
+        throw std::invalid_argument(std::string("ResultsWriter: snapshot ") + name + " has " +
+                                    std::to_string(m) + " entries, position has " + std::to_string(n));
+    };
+    lengthCheck("radius", snapshot.radius.size(), false);
+    lengthCheck("velocity", snapshot.velocity.size(), true);
+    lengthCheck("relativeVelocity", snapshot.relativeVelocity.size(), true);
+    lengthCheck("speedRatio", snapshot.speedRatio.size(), true);
+    lengthCheck("relativeSpeedRatio", snapshot.relativeSpeedRatio.size(), true);
+  }
+  if (snapshots.empty()) return;
   const Hid all = openOrCreateGroup(w.file.get(), "snapshots", w.path);
   const Hid point = openOrCreateGroup(all.get(), indexName(index), w.path);
   std::size_t& k = w.snapshots[index];
-  const Hid g = createGroup(point.get(), indexName(k), w.path);
-  for (const auto& c : kSnapshotVectors) {
-    const std::vector<Vec3>& v = snapshot.*c.member;
-    if (c.member == &ParticleSnapshot::position || !v.empty()) {
-      const std::vector<double> flat = flatten(v);
-      writeArray(g.get(), c.name, flat.data(), n, 3, c.member == &ParticleSnapshot::position ? "m" : "m/s",
-                 w.path);
+  for (const ParticleSnapshot& snapshot : snapshots) {
+    const std::size_t n = snapshot.position.size();
+    const Hid g = createGroup(point.get(), indexName(k), w.path);
+    for (const auto& c : kSnapshotVectors) {
+      const std::vector<Vec3>& v = snapshot.*c.member;
+      if (c.member == &ParticleSnapshot::position || !v.empty()) {
+        const std::vector<double> flat = flatten(v);
+        writeArray(g.get(), c.name, flat.data(), n, 3, c.member == &ParticleSnapshot::position ? "m" : "m/s",
+                   w.path);
+      }
+    }
+    writeArray(g.get(), "radius_m", snapshot.radius.data(), n, 1, "m", w.path);
+    for (const auto& c : kSnapshotScalars) {
+      const std::vector<double>& v = snapshot.*c.member;
+      if (!v.empty()) writeArray(g.get(), c.name, v.data(), n, 1, "1", w.path);
+    }
+    setDoubleAttr(g.get(), "time_s", snapshot.time, w.path);
+    setUInt64Attr(g.get(), "particles", n, w.path); // last: marks the snapshot whole
+    ++k;
+  }
+  w.flush();
+}
+
+void ResultsWriter::writeContainerSurface(const ContainerSurface& surface) {
+  Impl& w = *impl_;
+  w.requireOpen();
+  if (w.surfaceWritten) throw std::invalid_argument("ResultsWriter: the container surface was written");
+  const int n = static_cast<int>(surface.vertices.size());
+  std::vector<int> flat;
+  flat.reserve(3 * surface.triangles.size());
+  for (const auto& t : surface.triangles) {
+    for (int v : t) {
+      if (v < 0 || v >= n)
+        throw std::invalid_argument("ResultsWriter: container surface vertex index " + std::to_string(v) +
+                                    " outside [0, " + std::to_string(n) + ")");
+      flat.push_back(v);
     }
   }
-  writeArray(g.get(), "radius_m", snapshot.radius.data(), n, 1, "m", w.path);
-  setDoubleAttr(g.get(), "time_s", snapshot.time, w.path);
-  setUInt64Attr(g.get(), "particles", n, w.path); // last: marks the snapshot whole
-  ++k;
+  const Hid g = createGroup(w.file.get(), "container_surface", w.path);
+  const std::vector<double> vertices = flatten(surface.vertices);
+  writeArray(g.get(), "vertices_m", vertices.data(), surface.vertices.size(), 3, "m", w.path);
+  writeIntArray(g.get(), "triangles", flat.data(), surface.triangles.size(), 3, w.path);
+  setStringAttr(g.get(), "frame", "container", w.path);
+  setUInt64Attr(g.get(), "triangle_count", surface.triangles.size(), w.path); // last: marks it whole
+  w.surfaceWritten = true;
   w.flush();
 }
 
@@ -663,6 +777,7 @@ ResultsReader::ResultsReader(const std::string& path) : impl_(std::make_unique<I
   info.scenarioName = getStringAttr(root, "scenario_name", path).value_or("");
   info.scenarioFile = getStringAttr(root, "scenario_file", path).value_or("");
   info.scenarioText = getStringAttr(root, "scenario_text", path).value_or("");
+  info.gravity = getVec3Attr(root, "gravity_m_s2", path);
   info.createdUtc = getStringAttr(root, "created_utc", path).value_or("");
   info.finishedUtc = getStringAttr(root, "finished_utc", path).value_or("");
   info.status = getStringAttr(root, "status", path).value_or("");
@@ -773,6 +888,62 @@ ParticleSnapshot ResultsReader::snapshot(std::size_t index, std::size_t k) const
   if (s.radius.size() != s.position.size())
     throw InputError(r.path, 0, "",
                      "damaged results file: " + where + " radius_m and position_m differ in length");
+  for (const auto& c : kSnapshotScalars) {
+    auto v = readArray(g.get(), c.name, 1, r.path, where);
+    if (!v) continue;
+    if (v->size() != s.position.size())
+      throw InputError(r.path, 0, "",
+                       "damaged results file: " + where + " " + c.name + " and position_m differ in length");
+    s.*c.member = std::move(*v);
+  }
+  return s;
+}
+
+SnapshotInfo ResultsReader::snapshotInfo(std::size_t index, std::size_t k) const {
+  const Impl& r = *impl_;
+  if (k >= snapshotCount(index))
+    throw InputError(r.path, 0, "",
+                     "point " + std::to_string(index) + " has no snapshot " + std::to_string(k));
+  const auto point = r.pointGroup("snapshots", index);
+  const Hid g = openGroup(point->get(), indexName(k), r.path);
+  SnapshotInfo info;
+  info.time = getDoubleAttr(g.get(), "time_s", r.path).value_or(0.0);
+  info.particles = static_cast<std::size_t>(getIntAttr(g.get(), "particles", r.path).value_or(0));
+  info.velocity = linkExists(g.get(), "velocity_m_s");
+  info.relativeVelocity = linkExists(g.get(), "relative_velocity_m_s");
+  info.speedRatio = linkExists(g.get(), "speed_ratio");
+  info.relativeSpeedRatio = linkExists(g.get(), "relative_speed_ratio");
+  return info;
+}
+
+bool ResultsReader::hasContainerSurface() const {
+  const Impl& r = *impl_;
+  if (!linkExists(r.file.get(), "container_surface")) return false;
+  const Hid g = openGroup(r.file.get(), "container_surface", r.path);
+  return getIntAttr(g.get(), "triangle_count", r.path).has_value();
+}
+
+ContainerSurface ResultsReader::containerSurface() const {
+  const Impl& r = *impl_;
+  if (!hasContainerSurface()) throw InputError(r.path, 0, "", "the file has no container surface");
+  const Hid g = openGroup(r.file.get(), "container_surface", r.path);
+  const std::string where = "/container_surface";
+  ContainerSurface s;
+  const auto vertices = readArray(g.get(), "vertices_m", 3, r.path, where);
+  if (!vertices) throw InputError(r.path, 0, "", "damaged results file: " + where + "/vertices_m is missing");
+  s.vertices = unflatten(*vertices);
+  const std::vector<int> flat = readIntArray(g.get(), "triangles", 3, r.path, where);
+  const int n = static_cast<int>(s.vertices.size());
+  s.triangles.resize(flat.size() / 3);
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int v = flat[3 * t + c];
+      if (v < 0 || v >= n)
+        throw InputError(r.path, 0, "",
+                         "damaged results file: " + where + "/triangles has an index outside the vertices");
+      s.triangles[t][c] = v;
+    }
+  }
   return s;
 }
 

@@ -6,8 +6,11 @@
 // HDF5 stays inside ResultsFile.cpp; nothing here needs its headers.
 #include "engine/core/Vec3.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,14 +60,33 @@ struct PointSeries {
 };
 
 // The particles of one point at one time. Positions and velocities in the lab frame; relativeVelocity is the
-// velocity relative to the container's motion. Every per-particle array has the same length (velocity arrays
-// may be left empty to omit them).
+// velocity relative to the container's motion. Every per-particle array has the same length (all but position
+// and radius may be left empty to omit them).
 struct ParticleSnapshot {
   double time = 0;                    // [s]
   std::vector<Vec3> position;         // [m]
   std::vector<double> radius;         // [m]
   std::vector<Vec3> velocity;         // [m/s]
   std::vector<Vec3> relativeVelocity; // [m/s]
+  // |velocity| / V and |relativeVelocity| / V, V = X Omega: stored because ParaView cannot derive them from
+  // the vectors it reads (the XDMF readers' functions differ, and the newer one has none).
+  std::vector<double> speedRatio, relativeSpeedRatio;
+};
+
+// The container's inner surface as a triangle mesh in the container frame (origin at its centre): where the
+// pictures and ParaView draw the walls. At time t the container frame sits at direction * X sin(Omega t) in
+// the lab frame (docs/results-file.md).
+struct ContainerSurface {
+  std::vector<Vec3> vertices;                // [m]
+  std::vector<std::array<int, 3>> triangles; // vertex indices; normals point into the cavity
+};
+
+// What a snapshot holds, without its arrays.
+struct SnapshotInfo {
+  double time = 0; // [s]
+  std::size_t particles = 0;
+  // Whether the optional arrays are present.
+  bool velocity = false, relativeVelocity = false, speedRatio = false, relativeSpeedRatio = false;
 };
 
 // What the writer records at creation, besides the format and the creation time.
@@ -73,6 +95,7 @@ struct ResultsHeader {
   std::string scenarioName;
   std::string scenarioFile; // as given on the command line ("" when built programmatically)
   std::string scenarioText; // the YAML after --set overrides
+  Vec3 gravity = Vec3(0, 0, -9.81); // [m/s^2], lab frame: "up" in the pictures
 };
 
 // Writes a results file at its final path: created (replacing any old file) with complete = 0 and status
@@ -94,6 +117,11 @@ public:
   void writeSeries(std::size_t index, const PointSeries& series);
   // Adds a snapshot to point `index` (same rule as writeSeries); snapshots are numbered in order; flushed.
   void writeSnapshot(std::size_t index, const ParticleSnapshot& snapshot);
+  // Adds several, flushed once (each flush syncs the disk: milliseconds).
+  void writeSnapshots(std::size_t index, std::span<const ParticleSnapshot> snapshots);
+  // The container surface (once per file); flushed. Throws std::invalid_argument for an index outside the
+  // vertices.
+  void writeContainerSurface(const ContainerSurface& surface);
   // Marks the run finished: complete = 1, status "complete"; closes the file.
   void finish();
   // Marks the run failed: complete = 0, status "failed: <message>"; closes the file.
@@ -116,6 +144,7 @@ struct ResultsInfo {
   std::string finishedUtc; // "" until finish() or fail()
   bool complete = false;   // true only if the writer called finish()
   std::string status;      // "running", "complete" or "failed: <message>"
+  std::optional<Vec3> gravity; // [m/s^2]; absent in files written before it was recorded
 };
 
 // Reads a results file, also one a running or killed run is still writing (it never takes the HDF5 file lock,
@@ -136,6 +165,10 @@ public:
   PointSeries series(std::size_t index) const; // throws InputError if the point has none
   std::size_t snapshotCount(std::size_t index) const;
   ParticleSnapshot snapshot(std::size_t index, std::size_t k) const; // throws InputError if absent
+  SnapshotInfo snapshotInfo(std::size_t index, std::size_t k) const; // throws InputError if absent
+
+  bool hasContainerSurface() const;
+  ContainerSurface containerSurface() const; // throws InputError if the file has none
 
   const std::string& path() const;
 

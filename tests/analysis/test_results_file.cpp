@@ -606,5 +606,63 @@ TEST(ResultsFile, AnHdf5FileThatIsNotPdampsIsAnInputError) {
   expectInputError([&] { ResultsReader r(path); }, path, "not a pdamp results file");
 }
 
+// The additions for the pictures and ParaView: gravity at the root, the container surface, and the speed
+// ratios of a snapshot, all optional for readers of older files.
+TEST(ResultsFile, GravityContainerSurfaceAndSpeedRatiosRoundTrip) {
+  TempDir dir;
+  const std::string path = dir.file("surface.h5");
+  ResultsHeader h = testHeader();
+  h.gravity = Vec3(0.1, -0.2, -9.79);
+  ContainerSurface surface;
+  surface.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1.0 / 3.0)};
+  surface.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  ParticleSnapshot snap;
+  snap.time = 0.5;
+  snap.position = {Vec3(1, 2, 3), Vec3(4, 5, 6)};
+  snap.radius = {0.5, 0.75};
+  snap.speedRatio = {0.25, 1.0 / 3.0};
+  snap.relativeSpeedRatio = {2.0, std::numeric_limits<double>::quiet_NaN()};
+  {
+    ResultsWriter w(path, h);
+    ContainerSurface bad = surface;
+    bad.triangles.push_back({0, 1, 4});
+    EXPECT_THROW(w.writeContainerSurface(bad), std::invalid_argument); // index outside the vertices
+    w.writeContainerSurface(surface);
+    EXPECT_THROW(w.writeContainerSurface(surface), std::invalid_argument); // once per file
+    w.writeSnapshot(0, snap);
+    ParticleSnapshot badSnap = snap;
+    badSnap.speedRatio.pop_back();
+    EXPECT_THROW(w.writeSnapshot(0, badSnap), std::invalid_argument);
+    w.appendPoint(testPoint(0));
+    w.finish();
+  }
+  const ResultsReader r(path);
+  ASSERT_TRUE(r.info().gravity.has_value());
+  for (int i = 0; i < 3; ++i) EXPECT_SAME((*r.info().gravity)[i], h.gravity[i]);
+  ASSERT_TRUE(r.hasContainerSurface());
+  const ContainerSurface s = r.containerSurface();
+  expectSameVectors(s.vertices, surface.vertices, "vertices");
+  EXPECT_EQ(s.triangles, surface.triangles);
+  ASSERT_EQ(r.snapshotCount(0), 1u);
+  const ParticleSnapshot c = r.snapshot(0, 0);
+  expectSameValues(c.speedRatio, snap.speedRatio, "speed ratio");
+  expectSameValues(c.relativeSpeedRatio, snap.relativeSpeedRatio, "relative speed ratio");
+  const SnapshotInfo info = r.snapshotInfo(0, 0);
+  EXPECT_SAME(info.time, snap.time);
+  EXPECT_EQ(info.particles, 2u);
+  EXPECT_FALSE(info.velocity);
+  EXPECT_FALSE(info.relativeVelocity);
+  EXPECT_TRUE(info.speedRatio);
+  EXPECT_TRUE(info.relativeSpeedRatio);
+  expectInputError([&] { (void)r.snapshotInfo(0, 1); }, path, "no snapshot 1");
+
+  // A file without a surface says so.
+  const std::string bare = dir.file("bare.h5");
+  ResultsWriter(bare, testHeader()).finish();
+  const ResultsReader b(bare);
+  EXPECT_FALSE(b.hasContainerSurface());
+  expectInputError([&] { (void)b.containerSurface(); }, bare, "no container surface");
+}
+
 } // namespace
 } // namespace pdamp
