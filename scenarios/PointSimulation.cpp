@@ -3,6 +3,7 @@
 #include "analysis/ComplexPower.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
+#include "scenarios/PointRecorder.h"
 
 #include <chrono>
 #include <cmath>
@@ -37,7 +38,7 @@ ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
 } // namespace
 
 PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState& bed,
-                          const ExcitationSpec& e) {
+                          const ExcitationSpec& e, PointRecorder* recorder) {
   const auto start = std::chrono::steady_clock::now();
   PointResult r;
   r.frequencyHz = e.frequencyHz;
@@ -72,6 +73,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   std::vector<ModeSnapshot> snapshots;
   const long long stepsBefore = sys.stepCount();
   long long nextCrossing = 1; // half periods after the start of the window
+  if (recorder) recorder->begin(sys, perPeriod, static_cast<long>(samples));
   for (std::size_t k = 0; k < samples; ++k) {
     sys.step();
     // Force of the container on the bed along the excitation: positive along `direction`.
@@ -82,7 +84,9 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
       snapshots.push_back(modeSnapshot(sys, nextCrossing));
       ++nextCrossing;
     }
+    if (recorder) recorder->afterStep(sys, static_cast<long>(done));
   }
+  if (recorder) recorder->end();
   const EnergyTotals t1 = sys.energyTotals();
   const EnergyState s1 = sys.energyState();
 

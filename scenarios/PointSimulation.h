@@ -9,6 +9,8 @@
 
 namespace pdamp {
 
+class PointRecorder;
+
 struct PointResult {
   double frequencyHz = 0, gamma = 0, amplitude = 0, speedAmplitude = 0;
   DamperMetrics metrics;
@@ -25,7 +27,8 @@ struct PointResult {
   int modeSnapshots = 0;
 };
 
+// `recorder`, when given, records the measured window's time series and snapshots (scenario key `output`).
 PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState& bed,
-                          const ExcitationSpec& e);
+                          const ExcitationSpec& e, PointRecorder* recorder = nullptr);
 
 } // namespace pdamp

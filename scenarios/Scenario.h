@@ -128,6 +128,22 @@ struct InitialStateSpec {
   FillMethod fill = FillMethod::Random;
 };
 
+// What a run records besides the per-point results (key `output`): time series over the measured window and
+// particle snapshots, both written to the results file.
+enum class SnapshotTiming {
+  None,
+  Crossings, // the container's x = 0 crossings (every half period), the states the motion-mode classifier
+             // sees
+  PerPeriod, // snapshotsPerPeriod evenly spaced per period, the first T/N after the window starts
+};
+
+struct OutputSpec {
+  bool series = false;   // container force, motion and the energy ledger, sampled over the measured window
+  int seriesStride = 10; // every seriesStride-th step (1: every step)
+  SnapshotTiming snapshots = SnapshotTiming::None;
+  int snapshotsPerPeriod = 0; // PerPeriod only
+};
+
 struct Scenario {
   std::string name;
   std::string sourceFile; // where it was read from ("" for built programmatically)
@@ -142,6 +158,7 @@ struct Scenario {
   Vec3 gravity = Vec3(0, 0, -9.81);
   SimulationSpec simulation;
   InitialStateSpec initialState;
+  OutputSpec output;
 };
 
 // Standard gravity used to convert between amplitude and Gamma (Gamma = X Omega^2 / g0), whatever the

@@ -234,7 +234,7 @@ public:
   Scenario build(const YAML::Node& rootNode) {
     const Entry root{rootNode, "", lineOf(rootNode)};
     requireMap(root, {"name", "container", "particles", "materials", "contact", "excitation", "gravity",
-                      "simulation", "initial_state", "sweep"});
+                      "simulation", "initial_state", "output", "sweep"});
     Scenario s;
     s.name = text(require(root, "name"));
     s.materials = materials(require(root, "materials"));
@@ -247,6 +247,7 @@ public:
     if (auto e = find(root, "gravity")) s.gravity = vec3(*e, "a number", [](double) { return true; });
     if (auto e = find(root, "simulation")) s.simulation = simulation(*e);
     if (auto e = find(root, "initial_state")) s.initialState = initialState(*e);
+    if (auto e = find(root, "output")) s.output = output(*e);
     return s;
   }
 
@@ -884,6 +885,42 @@ private:
                        "'; relative paths are taken from the scenario file's directory)");
     spec.file = path.string();
     return spec;
+  }
+
+  // YAML's plain true/false only: yes/no/on/off are booleans in YAML 1.1 but strings in 1.2, so accepting
+  // them would make the meaning depend on the reader.
+  bool boolean(const Entry& e) const {
+    if (e.node.IsScalar() && !isString(e.node)) {
+      const std::string& v = e.node.Scalar();
+      if (v == "true" || v == "True" || v == "TRUE") return true;
+      if (v == "false" || v == "False" || v == "FALSE") return false;
+    }
+    failValue(e, "must be true or false, got " + describe(e.node));
+  }
+
+  OutputSpec output(const Entry& e) const {
+    requireMap(e, {"series", "series_stride", "snapshots"});
+    OutputSpec o;
+    if (auto v = find(e, "series")) o.series = boolean(*v);
+    if (auto v = find(e, "series_stride"))
+      o.seriesStride =
+          integer(*v, "an integer >= 1 (steps between samples)", [](long long x) { return x >= 1; });
+    if (auto v = find(e, "snapshots")) {
+      const std::string what = "must be none, crossings or an integer N >= 1 (snapshots per period), got ";
+      if (!v->node.IsScalar()) failValue(*v, what + describe(v->node));
+      const std::string& name = v->node.Scalar();
+      if (name == "none") {
+        o.snapshots = SnapshotTiming::None;
+      } else if (name == "crossings") {
+        o.snapshots = SnapshotTiming::Crossings;
+      } else {
+        const std::optional<long long> n = parseInteger<long long>(v->node);
+        if (!n || *n < 1 || *n > std::numeric_limits<int>::max()) failValue(*v, what + describe(v->node));
+        o.snapshots = SnapshotTiming::PerPeriod;
+        o.snapshotsPerPeriod = static_cast<int>(*n);
+      }
+    }
+    return o;
   }
 
   std::string file_;

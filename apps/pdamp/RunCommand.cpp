@@ -1,9 +1,11 @@
 // `pdamp run`: load a scenario, prepare the bed once, simulate its excitation point, report.
 #include "analysis/ResultsFile.h"
+#include "analysis/XdmfWriter.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PointJson.h"
 #include "engine/core/Errors.h"
 #include "scenarios/BedPreparation.h"
+#include "scenarios/PointRecorder.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/ScenarioLoader.h"
 #include "scenarios/StateFile.h"
@@ -24,6 +26,18 @@ struct RunOptions {
   std::string out; // HDF5 results file
 };
 
+// Checked here so that a wrong value is reported against the flag, not against the override it becomes.
+std::string snapshotsValue(const std::string& v) {
+  const bool count = !v.empty() && v.size() < 10 && v.find_first_not_of("0123456789") == std::string::npos &&
+                     std::stol(v) >= 1;
+  if (v != "none" && v != "crossings" && !count)
+    throw InputError(
+        "pdamp run: --snapshots needs none, crossings (the container's x = 0 crossings) or N >= 1 "
+        "(snapshots per period), got '" +
+        v + "'");
+  return v;
+}
+
 RunOptions parseRun(const std::vector<std::string>& args) {
   RunOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -42,9 +56,14 @@ RunOptions parseRun(const std::vector<std::string>& args) {
       o.exportState = value("--export-state");
     else if (a == "--out")
       o.out = value("--out");
+    else if (a == "--series") // shorthands for output keys, applied in order with the --set overrides
+      o.overrides.push_back("output.series=true");
+    else if (a == "--snapshots")
+      o.overrides.push_back("output.snapshots=" + snapshotsValue(value("--snapshots")));
     else if (!a.empty() && a[0] == '-')
       throw InputError("pdamp run: unknown option '" + a +
-                       "'; allowed: --json, --set KEY=VALUE, --export-state FILE, --out FILE.h5");
+                       "'; allowed: --json, --set KEY=VALUE, --export-state FILE, --out FILE.h5, --series, "
+                       "--snapshots none|crossings|N");
     else if (o.scenario.empty())
       o.scenario = a;
     else
@@ -87,6 +106,20 @@ PointRecord toRecord(const Scenario& s, const ExcitationSpec& e, const PointResu
   return p;
 }
 
+// The container's cavity surface for the pictures and ParaView: its origin is the container frame's, its axes
+// the lab's (the snapshots are stored in the lab's axes).
+TriangleMesh containerSurfaceMesh(const ModelSetup& model) {
+  TriangleMesh mesh = model.container->surface();
+  mesh.transform(model.orientation, Vec3::Zero());
+  return mesh;
+}
+
+ContainerSurface toSurface(const TriangleMesh& mesh) {
+  const auto v = mesh.vertices();
+  const auto t = mesh.triangles();
+  return {std::vector<Vec3>(v.begin(), v.end()), std::vector<std::array<int, 3>>(t.begin(), t.end())};
+}
+
 } // namespace
 
 namespace {
@@ -103,7 +136,7 @@ int runCommand(const std::vector<std::string>& args) {
   // The results file exists from the start, marked running, so a run that is killed or fails leaves a file
   // that can never be read as complete.
   const std::string out = o.out.empty() ? "results/" + s.name + ".h5" : o.out;
-  ResultsWriter writer(out, {PDAMP_VERSION, s.name, o.scenario, s.text});
+  ResultsWriter writer(out, {PDAMP_VERSION, s.name, o.scenario, s.text, s.gravity});
   try {
     return simulateAndReport(o, s, say, writer, out);
   } catch (const std::exception& ex) {
@@ -132,7 +165,18 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
                s.simulation.discardPeriods);
   std::fflush(say);
 
-  const PointResult r = simulatePoint(s, model, bed.state, e);
+  // Snapshots go to the file in batches while the point runs, so a long run never holds them all.
+  const OutputSpec& output = s.output;
+  PointRecorder recorder(
+      output,
+      [&writer](std::span<const ParticleSnapshot> batch) {
+        writer.writeSnapshots(writer.pointCount(), batch);
+      },
+      model.orientation);
+  const bool recording = recorder.recordsSeries() || recorder.recordsSnapshots();
+  if (recorder.recordsSnapshots()) writer.writeContainerSurface(toSurface(containerSurfaceMesh(model)));
+
+  const PointResult r = simulatePoint(s, model, bed.state, e, recording ? &recorder : nullptr);
   std::fprintf(say, "  time step: %s\n", r.timeStep.reason.c_str());
   std::fprintf(say,
                "results over the last %d periods (container force on the bed, + along the excitation):\n",
@@ -167,9 +211,19 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
         .integer("damping_caps", r.dampingCaps);
     std::printf("%s\n", j.str().c_str());
   }
-  writer.appendPoint(record);
+  const std::size_t index = writer.appendPoint(record);
+  if (recorder.recordsSeries()) writer.writeSeries(index, recorder.series());
   writer.finish();
   std::fprintf(say, "results written to %s (pdamp show %s)\n", out.c_str(), out.c_str());
+  if (recorder.recordsSeries())
+    std::fprintf(say, "  time series: %zu samples, every %d steps of the measured window\n",
+                 recorder.series().t.size(), output.seriesStride);
+  if (recorder.recordsSnapshots()) {
+    const std::string xdmf = xdmfPathFor(out);
+    writeXdmf(out, xdmf);
+    std::fprintf(say, "  %zu particle snapshots; for ParaView: %s; pictures: pdamp snapshot %s\n",
+                 recorder.snapshotCount(), xdmf.c_str(), out.c_str());
+  }
   return 0;
 }
 
