@@ -14,6 +14,7 @@ packages=(
   libgtest-dev        # tests
   libbenchmark-dev    # bench/
   libopenmpi-dev openmpi-bin # mpirun -np K pdamp run (optional at build time; tests use 2 ranks)
+  python3-matplotlib python3-h5py python3-numpy # pdamp snapshot (tools/pdamp_plots)
 )
 
 missing=()

@@ -39,3 +39,7 @@ foreach(dir ${PDAMP_TEST_DIRS})
     endif()
   endforeach()
 endforeach()
+# tests/apps runs the pdamp program itself.
+if(TARGET test_apps AND TARGET pdamp)
+  add_dependencies(test_apps pdamp)
+endif()

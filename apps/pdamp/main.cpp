@@ -13,8 +13,11 @@ namespace {
 void usage(std::FILE* out) {
   std::fputs(
       "usage: pdamp <command> [options]\n"
-      "  run SCENARIO.yaml [--json] [--set KEY=VALUE]... [--export-state FILE] [--results FILE]\n"
+      "  run SCENARIO.yaml [--json] [--set KEY=VALUE]... [--export-state FILE] [--out FILE.h5]\n"
       "      simulate the scenario's excitation point; prints a summary (or JSON lines)\n"
+      "      [--series] [--snapshots none|crossings|N]  also record time series, particle snapshots\n"
+      "  snapshot RESULTS.h5 [--point K] [--crossing +|-] [--snapshot M] [--relative|--absolute|--both]\n"
+      "           [--out FILE.png]  velocity picture of a particle snapshot (Python matplotlib)\n"
       "  collide --pair sphere-sphere|sphere-wall --material NAME [--wall-material NAME]\n"
       "          --radius R --restitution E --speed V [--integrator gear5|verlet] [--dt DT] [--json]\n"
       "      one binary impact with the run's contact code: measured restitution and contact time\n"
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (cmd == "run") return pdamp::runCommand(args);
+    if (cmd == "snapshot") return pdamp::snapshotCommand(args);
     if (cmd == "collide") return pdamp::collideCommand(args);
     if (cmd == "cor") return pdamp::corCommand(args);
     if (cmd == "show") return pdamp::showCommand(args);
