@@ -273,6 +273,18 @@ constexpr std::array<StringField, 3> kStringFields{{
     {"motion_mode_metrics", &PointRecord::motionModeMetrics},
 }};
 
+// Fields added after the first files: written always, read when present.
+struct IntField {
+  const char* name;
+  std::int64_t PointRecord::*member;
+};
+constexpr std::array<IntField, 4> kIntFields{{
+    {"item_id", &PointRecord::itemId},
+    {"case_index", &PointRecord::caseIndex},
+    {"point_index", &PointRecord::pointIndex},
+    {"realisation", &PointRecord::realisation},
+}};
+
 constexpr hsize_t kTableChunkRows = 64;
 
 Hid createTable(hid_t group, const char* name, hid_t fileType, hsize_t cols, const char* units,
@@ -490,6 +502,8 @@ struct ResultsWriter::Impl {
   std::array<Hid, kDoubleFields.size()> doubles;
   std::array<Hid, kStringFields.size()> strings;
   Hid direction, seed, steps;
+  std::array<Hid, kIntFields.size()> ints;
+  Hid caseLabel, drift;
   Hid stringType;
   std::size_t count = 0;
   bool open = false;
@@ -527,6 +541,9 @@ struct ResultsWriter::Impl {
     direction.close();
     seed.close();
     steps.close();
+    for (auto& i : ints) i.close();
+    caseLabel.close();
+    drift.close();
     points.close();
     if (!file.close()) throwHdf5Error(path, "cannot close the results file");
   }
@@ -559,6 +576,13 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& heade
   setStringAttr(root, "created_utc", utcNow(), path);
   setStringAttr(root, "status", "running", path);
   setIntAttr(root, "complete", 0, path);
+  setUInt64Attr(root, "item_count", header.itemCount, path);
+  if (header.nMax >= 0) {
+    setUInt64Attr(root, "n_max", static_cast<std::uint64_t>(header.nMax), path);
+    setDoubleAttr(root, "kappa", header.kappa, path);
+    setDoubleAttr(root, "clearance_m", header.clearance, path);
+    setDoubleAttr(root, "length_m", header.length, path);
+  }
 
   w.points = createGroup(root, "points", path);
   const hid_t g = w.points.get();
@@ -570,7 +594,69 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& heade
   w.direction = createTable(g, "direction", H5T_IEEE_F64LE, 3, "1", path);
   w.seed = createTable(g, "seed", H5T_STD_U64LE, 1, nullptr, path);
   w.steps = createTable(g, "steps", H5T_STD_I64LE, 1, nullptr, path);
+  for (std::size_t i = 0; i < kIntFields.size(); ++i)
+    w.ints[i] = createTable(g, kIntFields[i].name, H5T_STD_I64LE, 1, nullptr, path);
+  w.caseLabel = createTable(g, "case_label", w.stringType.get(), 1, nullptr, path);
+  w.drift = createTable(g, "eta_star_drift", H5T_IEEE_F64LE, 1, "1", path);
   setUInt64Attr(g, "count", 0, path);
+  w.open = true;
+  w.flush();
+}
+
+bool ResultsWriter::resumable(const std::string& path, const ResultsHeader& header) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  try {
+    const ResultsReader r(path);
+    return r.info().scenarioText == header.scenarioText && r.info().itemCount == header.itemCount &&
+           r.info().formatVersion == kResultsFormatVersion;
+  } catch (const InputError&) {
+    return false; // damaged or not ours: start afresh
+  }
+}
+
+ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& header, Resume)
+    : impl_(std::make_unique<Impl>()) {
+  silenceHdf5();
+  if (!resumable(path, header))
+    throw InputError(path, 0, "", "cannot resume: not a results file of this scenario and study");
+  Impl& w = *impl_;
+  w.path = path;
+  const Hid fapl = fileAccess(true, path);
+  w.file = own(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, path,
+               "cannot reopen the results file to resume");
+  const hid_t root = w.file.get();
+  setStringAttr(root, "status", "running", path);
+  setIntAttr(root, "complete", 0, path);
+  w.points = openGroup(root, "points", path);
+  const hid_t g = w.points.get();
+  w.stringType = stringType(path);
+  auto open = [&](const char* name) {
+    return own(H5Dopen2(g, name, H5P_DEFAULT), H5Dclose, path, std::string("cannot open /points/") + name);
+  };
+  for (std::size_t i = 0; i < kDoubleFields.size(); ++i) w.doubles[i] = open(kDoubleFields[i].name);
+  for (std::size_t i = 0; i < kStringFields.size(); ++i) w.strings[i] = open(kStringFields[i].name);
+  w.direction = open("direction");
+  w.seed = open("seed");
+  w.steps = open("steps");
+  for (std::size_t i = 0; i < kIntFields.size(); ++i) w.ints[i] = open(kIntFields[i].name);
+  w.caseLabel = open("case_label");
+  w.drift = open("eta_star_drift");
+  w.count = static_cast<std::size_t>(getIntAttr(g, "count", path).value_or(0));
+  // Series and snapshots of a point that was running when the run stopped (index >= count) are dropped:
+  // that point runs again.
+  for (const char* kind : {"series", "snapshots"}) {
+    if (!linkExists(root, kind)) continue;
+    const Hid all = openGroup(root, kind, path);
+    for (std::size_t i = w.count; i < w.count + 4096; ++i) {
+      const std::string name = indexName(i);
+      if (linkExists(all.get(), name.c_str())) H5Ldelete(all.get(), name.c_str(), H5P_DEFAULT);
+    }
+    for (std::size_t i = 0; i < w.count; ++i)
+      if (std::string(kind) == "series" && linkExists(all.get(), indexName(i).c_str()))
+        w.seriesWritten.insert(i);
+  }
+  w.surfaceWritten = linkExists(root, "container_surface");
   w.open = true;
   w.flush();
 }
@@ -601,6 +687,14 @@ std::size_t ResultsWriter::appendPoint(const PointRecord& point) {
   writeRow(w.direction.get(), row, 3, H5T_NATIVE_DOUBLE, dir.data(), path, "direction");
   writeRow(w.seed.get(), row, 1, H5T_NATIVE_UINT64, &point.seed, path, "seed");
   writeRow(w.steps.get(), row, 1, H5T_NATIVE_INT64, &point.steps, path, "steps");
+  for (std::size_t i = 0; i < kIntFields.size(); ++i) {
+    std::int64_t v = point.*kIntFields[i].member;
+    if (kIntFields[i].member == &PointRecord::itemId && v < 0) v = static_cast<std::int64_t>(row);
+    writeRow(w.ints[i].get(), row, 1, H5T_NATIVE_INT64, &v, path, kIntFields[i].name);
+  }
+  const char* label = point.caseLabel.c_str();
+  writeRow(w.caseLabel.get(), row, 1, w.stringType.get(), &label, path, "case_label");
+  writeRow(w.drift.get(), row, 1, H5T_NATIVE_DOUBLE, &point.etaStarDrift, path, "eta_star_drift");
   // The count goes last: a reader trusts only the rows it covers.
   setUInt64Attr(w.points.get(), "count", row + 1, path);
   w.flush();
@@ -783,6 +877,11 @@ ResultsReader::ResultsReader(const std::string& path) : impl_(std::make_unique<I
   info.status = getStringAttr(root, "status", path).value_or("");
   // Finished means both marks of finish(): anything else is reported as incomplete.
   info.complete = getIntAttr(root, "complete", path).value_or(0) == 1 && info.status == "complete";
+  info.itemCount = static_cast<std::uint64_t>(getIntAttr(root, "item_count", path).value_or(0));
+  info.nMax = getIntAttr(root, "n_max", path).value_or(-1);
+  info.kappa = getDoubleAttr(root, "kappa", path).value_or(0.0);
+  info.clearance = getDoubleAttr(root, "clearance_m", path).value_or(0.0);
+  info.length = getDoubleAttr(root, "length_m", path).value_or(0.0);
 
   if (!linkExists(root, "points")) throw InputError(path, 0, "", "damaged results file: no group /points");
   const Hid g = openGroup(root, "points", path);
@@ -816,6 +915,27 @@ ResultsReader::ResultsReader(const std::string& path) : impl_(std::make_unique<I
     pts[i].direction = Vec3(dir[3 * i], dir[3 * i + 1], dir[3 * i + 2]);
     pts[i].seed = seeds[i];
     pts[i].steps = steps[i];
+    pts[i].itemId = static_cast<std::int64_t>(i);
+    pts[i].pointIndex = static_cast<std::int64_t>(i);
+  }
+  // The study's place of each row, in files that have it.
+  std::vector<std::int64_t> iv(rows);
+  for (const auto& f : kIntFields) {
+    if (!linkExists(g.get(), f.name)) continue;
+    readRows(g.get(), f.name, rows, 1, H5T_NATIVE_INT64, iv.data(), path);
+    for (hsize_t i = 0; i < rows; ++i) pts[i].*f.member = iv[i];
+  }
+  if (linkExists(g.get(), "case_label")) {
+    readRows(g.get(), "case_label", rows, 1, st.get(), s.data(), path);
+    for (hsize_t i = 0; i < rows; ++i) pts[i].caseLabel = s[i] ? s[i] : "";
+    if (rows > 0) {
+      const Hid space = simpleSpace(1, &rows, nullptr, path);
+      H5Dvlen_reclaim(st.get(), space.get(), H5P_DEFAULT, s.data());
+    }
+  }
+  if (linkExists(g.get(), "eta_star_drift")) {
+    readRows(g.get(), "eta_star_drift", rows, 1, H5T_NATIVE_DOUBLE, d.data(), path);
+    for (hsize_t i = 0; i < rows; ++i) pts[i].etaStarDrift = d[i];
   }
 }
 

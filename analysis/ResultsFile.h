@@ -44,6 +44,14 @@ struct PointRecord {
   double dt = 0;                    // time step [s]
   std::int64_t steps = 0;
   double wallSeconds = 0; // wall-clock time of the point [s]
+  // Place in the study (datasets added after the first files; a reader of an older file gets item_id = row,
+  // one case, realisation 0, point_index = row).
+  std::int64_t itemId = -1;    // fixed index of the item in the study (case, realisation, point order)
+  std::int64_t caseIndex = 0;  // case of the study's sweep
+  std::int64_t pointIndex = 0; // excitation point of the case
+  std::int64_t realisation = 0;
+  std::string caseLabel;   // the swept values in words ("" when nothing is swept)
+  double etaStarDrift = 0; // trend of the per-period eta* over the window, relative (stationarity check)
 };
 
 // Time series of one point, sampled at times t. Every column other than t is optional: leave it empty to omit
@@ -93,9 +101,13 @@ struct SnapshotInfo {
 struct ResultsHeader {
   std::string programVersion; // e.g. "0.1.0"
   std::string scenarioName;
-  std::string scenarioFile; // as given on the command line ("" when built programmatically)
-  std::string scenarioText; // the YAML after --set overrides
+  std::string scenarioFile;         // as given on the command line ("" when built programmatically)
+  std::string scenarioText;         // the YAML after --set overrides
   Vec3 gravity = Vec3(0, 0, -9.81); // [m/s^2], lab frame: "up" in the pictures
+  std::uint64_t itemCount = 0;      // items of the whole study (0: not recorded)
+  // The first case's container against its bed (paper Eq. 21); nMax < 0: not recorded.
+  std::int64_t nMax = -1;
+  double kappa = 0, clearance = 0, length = 0; // [1], [m], [m] along the excitation
 };
 
 // Writes a results file at its final path: created (replacing any old file) with complete = 0 and status
@@ -104,6 +116,13 @@ struct ResultsHeader {
 class ResultsWriter {
 public:
   ResultsWriter(const std::string& path, const ResultsHeader& header);
+  // Reopens an existing results file of the same study to add the points it lacks (a run resumed after a
+  // kill or Ctrl-C): status back to "running", complete = 0 until finish(). The file must have been written
+  // for the same scenario text and item count (resumable() says whether it was).
+  struct Resume {};
+  ResultsWriter(const std::string& path, const ResultsHeader& header, Resume);
+  // True if `path` is a readable results file of exactly this scenario text and item count.
+  static bool resumable(const std::string& path, const ResultsHeader& header);
   // Closes the file. If neither finish() nor fail() was called (an exception unwinding past the writer), the
   // status becomes "failed: closed before the run finished" and complete stays 0.
   ~ResultsWriter();
@@ -140,11 +159,14 @@ struct ResultsInfo {
   std::string format; // kResultsFormatName
   int formatVersion = 0;
   std::string programVersion, scenarioName, scenarioFile, scenarioText;
-  std::string createdUtc;  // ISO 8601, e.g. "2025-01-31T12:00:00Z"
-  std::string finishedUtc; // "" until finish() or fail()
-  bool complete = false;   // true only if the writer called finish()
-  std::string status;      // "running", "complete" or "failed: <message>"
+  std::string createdUtc;      // ISO 8601, e.g. "2025-01-31T12:00:00Z"
+  std::string finishedUtc;     // "" until finish() or fail()
+  bool complete = false;       // true only if the writer called finish()
+  std::string status;          // "running", "complete" or "failed: <message>"
   std::optional<Vec3> gravity; // [m/s^2]; absent in files written before it was recorded
+  std::uint64_t itemCount = 0; // items of the whole study; 0 if not recorded
+  std::int64_t nMax = -1;      // container capacity and clearance of the first case; -1 if not recorded
+  double kappa = 0, clearance = 0, length = 0;
 };
 
 // Reads a results file, also one a running or killed run is still writing (it never takes the HDF5 file lock,

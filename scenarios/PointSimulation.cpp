@@ -1,6 +1,7 @@
 #include "scenarios/PointSimulation.h"
 
 #include "analysis/ComplexPower.h"
+#include "analysis/RealisationStats.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace pdamp {
@@ -92,6 +94,18 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
 
   const ComplexPowerResult cp = complexPower(force, velocity, settings.dt, omega, tStart);
   r.metrics = damperMetrics(cp, omega, r.speedAmplitude, m.bedMass, s.container.mass);
+  // eta* of each measured period alone, for the stationarity check (a drifting window needs more periods).
+  const std::span<const double> allForce(force), allVelocity(velocity);
+  for (int k = 0; k < r.measuredPeriods; ++k) {
+    const std::size_t from = static_cast<std::size_t>(k) * static_cast<std::size_t>(perPeriod);
+    const ComplexPowerResult one =
+        complexPower(allForce.subspan(from, static_cast<std::size_t>(perPeriod)),
+                     allVelocity.subspan(from, static_cast<std::size_t>(perPeriod)), settings.dt, omega,
+                     tStart + static_cast<double>(from) * settings.dt);
+    r.etaStarPerPeriod.push_back(
+        damperMetrics(one, omega, r.speedAmplitude, m.bedMass, s.container.mass).etaStar);
+  }
+  r.trend = trendCheck(r.etaStarPerPeriod);
   r.balance = balanceBetween(t0, s0, t1, s1);
   const double periods = r.measuredPeriods;
   r.eDissLedgerPerCycle = r.balance.dissipated() / periods;
@@ -109,8 +123,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   bed0.centre = bounds.centre();
   bed0.radius = sys.particles().radius;
   bed0.excitationDirection = dir;
-  bed0.gravityDirection =
-      settings.gravity.norm() > 0.0 ? Vec3(settings.gravity.normalized()) : Vec3::Zero();
+  bed0.gravityDirection = settings.gravity.norm() > 0.0 ? Vec3(settings.gravity.normalized()) : Vec3::Zero();
   r.motionMode = classifyMotionMode(snapshots, bed0, r.speedAmplitude);
   r.modeSnapshots = static_cast<int>(snapshots.size());
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

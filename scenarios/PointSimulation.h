@@ -3,6 +3,7 @@
 // `discard_periods`, and analyse the rest by the complex power method and the energy ledger.
 #include "analysis/DamperMetrics.h"
 #include "analysis/MotionModes.h"
+#include "analysis/RealisationStats.h"
 #include "engine/system/BedState.h"
 #include "engine/system/EnergyLedger.h"
 #include "scenarios/ModelSetup.h"
@@ -25,6 +26,8 @@ struct PointResult {
   long contactEvaluations = 0, dampingCaps = 0, broadphaseRebuilds = 0;
   MotionModeResult motionMode; // from the bed at the container's x = 0 crossings of the measured window
   int modeSnapshots = 0;
+  std::vector<double> etaStarPerPeriod; // eta* of each measured period alone
+  TrendCheck trend;                     // of etaStarPerPeriod: stationary, or run more periods
 };
 
 // `recorder`, when given, records the measured window's time series and snapshots (scenario key `output`).

@@ -22,9 +22,9 @@ struct CylinderSpec {
 
 // An imported cavity mesh (`container: {shape: mesh, mesh: {...}}`).
 struct MeshSpec {
-  std::string file;     // resolved by the loader
-  std::string units;    // m | mm | in (required)
-  double scale = 1.0;   // extra factor on the coordinates
+  std::string file;   // resolved by the loader
+  std::string units;  // m | mm | in (required)
+  double scale = 1.0; // extra factor on the coordinates
   Vec3 rotationAxis = Vec3::UnitZ();
   double rotationDeg = 0.0;
   Vec3 translation = Vec3::Zero(); // [m], after the rotation
@@ -152,7 +152,7 @@ struct Scenario {
   std::vector<ParticleGroupSpec> particles;
   std::map<std::string, Material> materials;
   ContactSpec contact;
-  ExcitationSpec excitation;         // the first point (the only one without grid or points)
+  ExcitationSpec excitation;          // the first point (the only one without grid or points)
   std::vector<ExcitationSpec> points; // every excitation point, in grid order (frequency fastest)
   std::vector<SweepAxis> sweep;       // study axes; empty: one case
   Vec3 gravity = Vec3(0, 0, -9.81);

@@ -391,7 +391,8 @@ private:
   }
 
   ContainerSpec container(const Entry& e, const std::map<std::string, Material>& materials) const {
-    requireMap(e, {"shape", "size", "cylinder", "mesh", "orientation", "layers", "walls", "material", "mass"});
+    requireMap(e,
+               {"shape", "size", "cylinder", "mesh", "orientation", "layers", "walls", "material", "mass"});
     ContainerSpec c;
     if (auto s = find(e, "shape")) c.shape = choice(*s, {"box", "cylinder", "mesh"});
     const auto size = find(e, "size");
@@ -404,8 +405,11 @@ private:
     if (c.shape == "box") {
       refuse(cyl, "a box takes size: [x, y, z]");
       refuse(mesh, "a box takes size: [x, y, z]");
-      if (size) c.size = vec3(*size, "a number > 0 [m]", [](double x) { return x > 0; });
-      else fail(e.line, join(e.key, "size"), "required key 'size' is missing (shape box: inner edge lengths [x, y, z] in m)");
+      if (size)
+        c.size = vec3(*size, "a number > 0 [m]", [](double x) { return x > 0; });
+      else
+        fail(e.line, join(e.key, "size"),
+             "required key 'size' is missing (shape box: inner edge lengths [x, y, z] in m)");
     } else if (c.shape == "cylinder") {
       refuse(size, "a cylinder takes cylinder: {radius, height, cap_offset, axis}");
       refuse(mesh, "a cylinder takes cylinder: {radius, height, cap_offset, axis}");
@@ -421,11 +425,13 @@ private:
     if (auto l = find(e, "layers")) {
       if (c.shape != "box") fail(l->line, l->key, "horizontal inserts are available for shape box only");
       requireMap(*l, {"count", "thickness"});
-      c.layers.count = integer(require(*l, "count"), "an integer >= 0 (plates)", [](long long x) { return x >= 0; });
+      c.layers.count =
+          integer(require(*l, "count"), "an integer >= 0 (plates)", [](long long x) { return x >= 0; });
       if (auto t = find(*l, "thickness"))
         c.layers.thickness = number(*t, "a number >= 0 [m]", [](double x) { return x >= 0; });
       if (c.layers.count * c.layers.thickness >= c.size.z())
-        fail(l->line, l->key, "the plates are thicker together than the box is high; allowed: count * thickness < size z");
+        fail(l->line, l->key,
+             "the plates are thicker together than the box is high; allowed: count * thickness < size z");
     }
     if (auto w = find(e, "walls")) {
       const std::string mode = choice(*w, {"auto", "analytic", "mesh"});
@@ -445,7 +451,8 @@ private:
     c.height = number(require(e, "height"), "a number > 0 [m]", [](double x) { return x > 0; });
     if (auto o = find(e, "cap_offset")) {
       c.capOffset = number(*o, "a number [m] (+ screws the cap out, - in)", [](double) { return true; });
-      if (c.height + c.capOffset <= 0.0) failValue(*o, "screws the cap in past the bottom; allowed: cap_offset > -height");
+      if (c.height + c.capOffset <= 0.0)
+        failValue(*o, "screws the cap in past the bottom; allowed: cap_offset > -height");
     }
     if (auto a = find(e, "axis")) {
       const std::string axis = choice(*a, {"x", "y", "z"});
@@ -467,7 +474,8 @@ private:
       if (m.rotationAxis.norm() == 0.0) failValue(axis, "must not be the zero vector");
       m.rotationDeg = number(require(*r, "angle_deg"), "a number [deg]", [](double) { return true; });
     }
-    if (auto t = find(e, "translation")) m.translation = vec3(*t, "a number [m]", [](double) { return true; });
+    if (auto t = find(e, "translation"))
+      m.translation = vec3(*t, "a number [m]", [](double) { return true; });
     if (auto f = find(e, "flat_angle_deg"))
       m.flatAngleDeg = number(*f, "a number in [0, 30) [deg]", [](double x) { return x >= 0 && x < 30; });
     return m;
@@ -486,8 +494,7 @@ private:
     const auto preset = find(e, "preset"), axis = find(e, "axis"), angle = find(e, "angle_deg"),
                euler = find(e, "euler_deg");
     const int given = (preset ? 1 : 0) + (axis || angle ? 1 : 0) + (euler ? 1 : 0);
-    if (given != 1)
-      fail(e.line, e.key, "give exactly one of preset, {axis, angle_deg} or euler_deg");
+    if (given != 1) fail(e.line, e.key, "give exactly one of preset, {axis, angle_deg} or euler_deg");
     if (preset) {
       const std::string name = choice(*preset, {"x45", "y45", "corner"});
       c.orientation = orientationPreset(name);
@@ -495,15 +502,16 @@ private:
     } else if (euler) {
       const Vec3 a = vec3(*euler, "a number [deg]", [](double) { return true; });
       c.orientation = eulerRotation(a);
-      c.orientationLabel = "euler_deg [" + fmtNumber(a.x()) + ", " + fmtNumber(a.y()) + ", " + fmtNumber(a.z()) + "]";
+      c.orientationLabel =
+          "euler_deg [" + fmtNumber(a.x()) + ", " + fmtNumber(a.y()) + ", " + fmtNumber(a.z()) + "]";
     } else {
       if (!axis || !angle) fail(e.line, e.key, "an axis-angle orientation needs both axis and angle_deg");
       const Vec3 ax = vec3(*axis, "a number", [](double) { return true; });
       if (ax.norm() == 0.0) failValue(*axis, "must not be the zero vector");
       const double deg = number(*angle, "a number [deg]", [](double) { return true; });
       c.orientation = axisAngleRotation(ax, deg);
-      c.orientationLabel = "axis [" + fmtNumber(ax.x()) + ", " + fmtNumber(ax.y()) + ", " + fmtNumber(ax.z()) +
-                           "] by " + fmtNumber(deg) + " deg";
+      c.orientationLabel = "axis [" + fmtNumber(ax.x()) + ", " + fmtNumber(ax.y()) + ", " +
+                           fmtNumber(ax.z()) + "] by " + fmtNumber(deg) + " deg";
     }
   }
 
@@ -629,8 +637,8 @@ private:
     return c;
   }
 
-  // excitation: one point {frequency_hz, gamma | amplitude_m}, a grid {frequency_hz: AXIS, gamma | amplitude_m:
-  // AXIS} or a list of points; the direction is shared.
+  // excitation: one point {frequency_hz, gamma | amplitude_m}, a grid {frequency_hz: AXIS, gamma |
+  // amplitude_m: AXIS} or a list of points; the direction is shared.
   std::vector<ExcitationSpec> excitationPoints(const Entry& e) const {
     requireMap(e, {"direction", "frequency_hz", "gamma", "amplitude_m", "grid", "points"});
     Vec3 direction(1, 0, 0);
@@ -644,7 +652,8 @@ private:
     const bool single = find(e, "frequency_hz") || find(e, "gamma") || find(e, "amplitude_m");
     if ((grid ? 1 : 0) + (points ? 1 : 0) + (single ? 1 : 0) != 1)
       fail(e.line, e.key,
-           "give exactly one of: frequency_hz with gamma or amplitude_m (one point), grid: {frequency_hz, gamma "
+           "give exactly one of: frequency_hz with gamma or amplitude_m (one point), grid: {frequency_hz, "
+           "gamma "
            "| amplitude_m}, or points: [...]");
     std::vector<ExcitationSpec> out;
     if (single) {
@@ -661,8 +670,9 @@ private:
         for (double hz : f) out.push_back(excitationPoint(direction, hz, g ? v : 0.0, g ? 0.0 : v));
     } else {
       if (!points->node.IsSequence() || points->node.size() == 0)
-        failValue(*points, "must be a non-empty list of {frequency_hz, gamma | amplitude_m}, got " +
-                               (points->node.IsSequence() ? std::string("an empty list") : describe(points->node)));
+        failValue(*points,
+                  "must be a non-empty list of {frequency_hz, gamma | amplitude_m}, got " +
+                      (points->node.IsSequence() ? std::string("an empty list") : describe(points->node)));
       for (std::size_t i = 0; i < points->node.size(); ++i) {
         const YAML::Node item = points->node[i];
         const Entry p{item, join(points->key, std::to_string(i)), lineOf(item)};
@@ -696,7 +706,8 @@ private:
       return out;
     }
     if (!e.node.IsMap())
-      failValue(e, "must be {from, to, count, spacing: log | linear} or a list of values, got " + describe(e.node));
+      failValue(e, "must be {from, to, count, spacing: log | linear} or a list of values, got " +
+                       describe(e.node));
     requireMap(e, {"from", "to", "count", "spacing"});
     const double from = number(require(e, "from"), what, positive);
     const Entry toEntry = require(e, "to");
@@ -719,8 +730,9 @@ private:
   // sweep: {KEY: [values...], ..., variants: {NAME: {KEY: VALUE, ...}, ...}}
   std::vector<SweepAxis> sweep(const Entry& e) const {
     if (!e.node.IsMap() || e.node.size() == 0)
-      failValue(e, "must be a map of scenario keys to lists of values (or variants: {NAME: {KEY: VALUE}}), got " +
-                       (e.node.IsMap() ? std::string("an empty map") : describe(e.node)));
+      failValue(
+          e, "must be a map of scenario keys to lists of values (or variants: {NAME: {KEY: VALUE}}), got " +
+                 (e.node.IsMap() ? std::string("an empty map") : describe(e.node)));
     std::vector<SweepAxis> axes;
     std::set<std::string> seen;
     for (const auto& kv : e.node) {
@@ -742,8 +754,9 @@ private:
           value.label = v.first.Scalar();
           JsonText json;
           for (const auto& setting : variant.node) {
-            checkSweepKey(Entry{setting.second, join(variant.key, setting.first.Scalar()), lineOf(setting.first)},
-                          setting.first.Scalar());
+            checkSweepKey(
+                Entry{setting.second, join(variant.key, setting.first.Scalar()), lineOf(setting.first)},
+                setting.first.Scalar());
             value.overrides.push_back(setting.first.Scalar() + "=" + flowText(setting.second));
             json.add(setting.first.Scalar(), flowText(setting.second));
           }
@@ -753,8 +766,9 @@ private:
       } else {
         checkSweepKey(values, key);
         if (!values.node.IsSequence() || values.node.size() == 0)
-          failValue(values, "must be a non-empty list of the values '" + key + "' takes, got " +
-                                (values.node.IsSequence() ? std::string("an empty list") : describe(values.node)));
+          failValue(values,
+                    "must be a non-empty list of the values '" + key + "' takes, got " +
+                        (values.node.IsSequence() ? std::string("an empty list") : describe(values.node)));
         for (std::size_t i = 0; i < values.node.size(); ++i) {
           const std::string text = flowText(values.node[i]);
           JsonText json;
@@ -770,7 +784,8 @@ private:
   // Keys a sweep may not touch: the scenario's identity and the sweep itself.
   void checkSweepKey(const Entry& e, const std::string& key) const {
     if (key.empty() || key == "name" || key == "sweep" || key.rfind("sweep.", 0) == 0)
-      fail(e.line, e.key, "a sweep cannot set '" + key + "'; sweep scenario keys such as gravity or container.size");
+      fail(e.line, e.key,
+           "a sweep cannot set '" + key + "'; sweep scenario keys such as gravity or container.size");
   }
 
   // A YAML value as one line of flow text (for the override and the case label).
@@ -786,7 +801,8 @@ private:
   struct JsonText {
     std::string body;
     void add(const std::string& key, const std::string& yaml) {
-      const bool plain = !yaml.empty() && (yaml[0] == '[' || yaml[0] == '-' || std::isdigit(static_cast<unsigned char>(yaml[0])));
+      const bool plain = !yaml.empty() && (yaml[0] == '[' || yaml[0] == '-' ||
+                                           std::isdigit(static_cast<unsigned char>(yaml[0])));
       std::string value = plain ? yaml : quote(yaml);
       body += (body.empty() ? "" : ", ") + quote(key) + ": " + value;
     }

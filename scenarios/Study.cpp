@@ -28,6 +28,8 @@ Study loadStudy(const std::string& path, const std::vector<std::string>& overrid
   Study study;
   const Scenario base = loadScenarioFile(path, overrides);
   study.realisations = base.simulation.realisations;
+  study.name = base.name;
+  study.text = base.text;
   std::size_t combinations = 1;
   for (const SweepAxis& axis : base.sweep) combinations *= axis.values.size();
   std::map<std::string, int> firstWithBed;

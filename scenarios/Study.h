@@ -25,6 +25,8 @@ struct StudyItem {
 };
 
 struct Study {
+  std::string name;
+  std::string text; // the scenario YAML after the command line's overrides (sweep included)
   std::vector<StudyCase> cases;
   std::vector<StudyItem> items;
   int realisations = 1;

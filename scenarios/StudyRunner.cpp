@@ -69,6 +69,13 @@ std::shared_ptr<const PreparedBed> StudyRunner::bed(int caseIndex, int realisati
   });
 }
 
+PointResult StudyRunner::runOne(const StudyItem& item) {
+  const Scenario s = itemScenario(study_, item);
+  const std::shared_ptr<const ModelSetup> m = model(item.caseIndex);
+  const std::shared_ptr<const PreparedBed> b = bed(item.caseIndex, item.realisation);
+  return simulatePoint(s, *m, b->state, s.excitation);
+}
+
 int StudyRunner::run(const std::vector<char>& done,
                      const std::function<void(const FinishedItem&)>& onFinished) {
   std::vector<const StudyItem*> todo;

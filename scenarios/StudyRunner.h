@@ -44,6 +44,9 @@ public:
   // stops the pool and is rethrown here after running items have finished. Returns how many items ran.
   int run(const std::vector<char>& done, const std::function<void(const FinishedItem&)>& onFinished);
 
+  // Runs one item on the calling thread (an MPI worker's unit of work).
+  PointResult runOne(const StudyItem& item);
+
   int threads() const { return threads_; }
   // The bed prepared for a case and realisation (prepared now if needed), e.g. for --export-state.
   std::shared_ptr<const PreparedBed> bed(int caseIndex, int realisation);

@@ -366,7 +366,7 @@ TEST(ScenarioLoaderErrors, ExactlyOneOfGammaAndAmplitude) {
 TEST(ScenarioLoaderErrors, NamedChoicesListWhatIsAllowed) {
   expectFileError(edited("model: sliding", "model: coulomb"), 17, "contact.friction.model",
                   "unknown value 'coulomb'; allowed: none, sliding, sticking");
-  expectFileError(edited("shape: box", "shape: cylinder"), 3, "container.shape", "allowed: box");
+  expectFileError(edited("shape: box", "shape: sphere"), 3, "container.shape", "allowed: box, cylinder, mesh");
   expectFileError(edited("normal: gonthier", "normal: hertz"), 15, "contact.normal", "allowed: gonthier");
   expectFileError(edited("integrator: gear5", "integrator: rk4"), 23, "simulation.integrator",
                   "allowed: gear5, verlet");
