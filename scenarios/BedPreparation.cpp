@@ -218,7 +218,8 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
     top = bedTop(bed, region);
   }
   char buf[320];
-  if (top > height * (1.0 + 1e-9)) {
+  // A pressed bed touches the lid: its top stands above it by a contact overlap (far below 0.1 % of r).
+  if (top > height + 1e-3 * rMax) {
     std::snprintf(
         buf, sizeof buf,
         "fill: random compaction stood %.4g mm high, above the lid at %.4g mm: ordered layers instead",

@@ -368,6 +368,7 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
                      ? ("shares the settled bed of case " + std::to_string(sc.sharesBedWith)).c_str()
                      : "settles its own bed");
   }
+  for (const auto& c : runner.model(0)->choices) std::fprintf(say, "  %s\n", c.c_str());
   if (s0.output.series || s0.output.snapshots != SnapshotTiming::None)
     std::fprintf(say, "  note: output.series and output.snapshots are recorded for single-point runs only\n");
   std::fprintf(say, "  running on %s; results: %s\n",
@@ -414,6 +415,13 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
     return 130;
   }
   writer->finish();
+  // How each bed was made (prepared once per case and realisation, reused by the cases that share it).
+  for (std::size_t c = 0; c < study.cases.size(); ++c) {
+    if (study.cases[c].sharesBedWith >= 0 || resume) continue;
+    for (const auto& line : runner.bed(static_cast<int>(c), 0)->description)
+      std::fprintf(say, "  %s%s\n", study.cases.size() > 1 ? ("case " + std::to_string(c) + " ").c_str() : "",
+                   line.c_str());
+  }
   reportRealisations(study, records, o.json, say);
   std::fprintf(say, "results written to %s (%zu points; pdamp show %s, pdamp plot %s)\n", out.c_str(),
                records.size(), out.c_str(), out.c_str());
