@@ -86,6 +86,12 @@ PointRecord testPoint(int k) {
   p.dt = 1e-7 * b + 0.11e-9;
   p.steps = (k == 2 ? std::numeric_limits<std::int64_t>::max() : 2'500'000 + k);
   p.wallSeconds = 12.5 * b + 0.12;
+  p.itemId = 100 - k; // rows need not come in item order
+  p.caseIndex = k / 2;
+  p.pointIndex = k % 2;
+  p.realisation = k % 3;
+  p.caseLabel = k == 0 ? "" : "gravity=[0, 0, " + std::to_string(-k) + "]";
+  p.etaStarDrift = -0.01 * k + 1e-17;
   if (k == 3) { // non-finite values survive too
     p.lossFactor = std::numeric_limits<double>::quiet_NaN();
     p.mEffRatio = -std::numeric_limits<double>::infinity();
@@ -114,6 +120,12 @@ void expectSamePoint(const PointRecord& a, const PointRecord& b) {
   EXPECT_SAME(a.dt, b.dt);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_SAME(a.wallSeconds, b.wallSeconds);
+  EXPECT_EQ(a.itemId, b.itemId);
+  EXPECT_EQ(a.caseIndex, b.caseIndex);
+  EXPECT_EQ(a.pointIndex, b.pointIndex);
+  EXPECT_EQ(a.realisation, b.realisation);
+  EXPECT_EQ(a.caseLabel, b.caseLabel);
+  EXPECT_SAME(a.etaStarDrift, b.etaStarDrift);
 }
 
 void expectSameValues(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
