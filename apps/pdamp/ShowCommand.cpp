@@ -64,7 +64,10 @@ int showCommand(const std::vector<std::string>& args) {
   const ShowOptions o = parseShow(args);
   const ResultsReader r(o.file);
   const ResultsInfo& info = r.info();
-  const std::vector<PointRecord>& points = r.points();
+  // Rows are stored in the order points finished; show them in study order.
+  std::vector<PointRecord> points = r.points();
+  std::stable_sort(points.begin(), points.end(),
+                   [](const PointRecord& a, const PointRecord& b) { return a.itemId < b.itemId; });
   const std::string incomplete = "INCOMPLETE: the run did not finish (status: " +
                                  (info.status.empty() ? std::string("unknown") : info.status) + "); " +
                                  std::to_string(points.size()) + " finished point" +
