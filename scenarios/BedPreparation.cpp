@@ -142,7 +142,7 @@ std::vector<Vec3> looseSites(const FillRegion& region, double r, int count, unsi
 // axis) to a random packing, are tapped, and, where the region has a lid, pressed in by it. Returns nothing
 // if the bed ends above the lid (the caller then uses ordered layers).
 std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& m, const FillRegion& region,
-                                           const std::vector<int>& group, DemSettings settle,
+                                           const std::vector<int>& group, DemSettings settle, double quietDt,
                                            std::vector<std::string>& notes) {
   const int n = static_cast<int>(group.size());
   double stack = 0.0;
@@ -173,6 +173,9 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
         "layers instead");
     return std::nullopt;
   }
+  // After the pour every impact is slow (tapping, pressing): the step of a fall through one diameter will
+  // do, two to three times longer than the pour's.
+  settle.dt = std::max(settle.dt, quietDt);
   // Tap it: vertical shaking at Gamma = 1.5 and 50 Hz for 0.3 s lets the loose random packing find a denser
   // one (as a real damper is filled: shaken before the lid goes on), then let it come to rest again.
   const Vec3 up = -region.downSign * Vec3::Unit(region.axis);
@@ -304,9 +307,9 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
     if (group.empty()) continue;
     std::optional<BedState> part;
     if (s.initialState.fill == FillMethod::Random)
-      part =
-          compactedRandomBed(s, m, region, group,
-                             settleSettings(4.0 * region.walls.bounds().size().maxCoeff()), bed.description);
+      part = compactedRandomBed(s, m, region, group,
+                                settleSettings(4.0 * region.walls.bounds().size().maxCoeff()), settle.dt,
+                                bed.description);
     append(placed, part ? *part : orderedBed(s, m, region, group, bed.description));
   }
   // Up to 3 s: spheres lying on others in a curved trough can take a while to roll off and come to rest.

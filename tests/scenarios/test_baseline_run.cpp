@@ -36,8 +36,13 @@ TEST(BaselineRun, EnergyBalanceClosesAndComplexPowerMatchesLedger) {
   ASSERT_GT(r.balance.dissipated(), 0.0);
   // |W_container - dE - E_dissipated| / E_dissipated < 1 %
   EXPECT_LT(std::abs(r.balance.residual()) / r.balance.dissipated(), 0.01);
-  // complex-power E_diss per cycle against the ledger's dissipation per cycle, same window
-  EXPECT_NEAR(r.metrics.eDissPerCycle / r.eDissLedgerPerCycle, 1.0, 0.01);
+  // Complex-power E_diss against the ledger over the same window: they differ by the bed's change of energy
+  // dE (a few per cent of a short window, as the bed is never exactly periodic), and by nothing else beyond
+  // the residual.
+  const double periods = r.measuredPeriods;
+  EXPECT_NEAR(r.metrics.eDissPerCycle * periods, r.balance.dissipated() + r.balance.deltaEnergy,
+              std::abs(r.balance.residual()) + 1e-6 * r.balance.dissipated());
+  EXPECT_NEAR(r.metrics.eDissPerCycle / r.eDissLedgerPerCycle, 1.0, 0.05);
   // The container's work per cycle is the complex power's P_diss T exactly (prescribed cosine velocity,
   // Parseval): both sum the same samples.
   EXPECT_NEAR(r.containerWorkPerCycle / r.metrics.eDissPerCycle, 1.0, 1e-6);
