@@ -245,8 +245,19 @@ namespace {
 
 // One JSON line per finished point: the point's fields, its place in the study, and the case's swept values
 // under "case".
-std::string studyPointJson(const PointRecord& p, const PointResult* r) {
+// The container of a case against its bed, for each point's JSON (paper Eq. 21).
+struct CaseContainer {
+  ClearanceEstimate fill;
+  bool meshWalls = false;
+};
+
+std::string studyPointJson(const PointRecord& p, const PointResult* r, const CaseContainer& c) {
   JsonLine j = pointJson(p);
+  j.integer("n_max", c.fill.nMax)
+      .number("fill_ratio", c.fill.fillRatio)
+      .number("kappa", c.fill.kappa)
+      .number("clearance_m", c.fill.clearance)
+      .text("walls", c.meshWalls ? "mesh" : "analytic");
   j.integer("item_id", static_cast<long>(p.itemId))
       .integer("case_index", static_cast<long>(p.caseIndex))
       .integer("point_index", static_cast<long>(p.pointIndex))
@@ -325,20 +336,24 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
   const Scenario& s0 = study.cases[0].scenario;
   ResultsHeader header{PDAMP_VERSION, study.name, o.scenario, study.text, s0.gravity};
   header.itemCount = study.items.size();
-  {
-    // The first case's capacity and clearance, for the maps' X_opt line (paper Eqs. 18, 21).
-    const auto model = runner.model(0);
+  // Each case's capacity and clearance; the first case's also go to the file for the maps' X_opt line
+  // (paper Eqs. 18, 21).
+  std::vector<CaseContainer> containers;
+  for (std::size_t c = 0; c < study.cases.size(); ++c) {
+    const Scenario& cs = study.cases[c].scenario;
+    const auto model = runner.model(static_cast<int>(c));
     const Vec3 down =
         model->settings.gravity.norm() > 0 ? Vec3(model->settings.gravity.normalized()) : Vec3(0, 0, -1);
     int n = 0;
-    for (const auto& g : s0.particles) n += g.count;
-    const ClearanceEstimate c = clearanceEstimate(*model->container, n, model->maxRadius, down,
-                                                  model->toContainer(s0.excitation.direction));
-    header.nMax = c.nMax;
-    header.kappa = c.kappa;
-    header.clearance = c.clearance;
-    header.length = c.length;
+    for (const auto& g : cs.particles) n += g.count;
+    containers.push_back({clearanceEstimate(*model->container, n, model->maxRadius, down,
+                                            model->toContainer(cs.excitation.direction)),
+                          model->walls.isMesh()});
   }
+  header.nMax = containers[0].fill.nMax;
+  header.kappa = containers[0].fill.kappa;
+  header.clearance = containers[0].fill.clearance;
+  header.length = containers[0].fill.length;
   // Resume: the same scenario text and study size, and not --fresh.
   std::vector<char> done(study.items.size(), 0);
   std::vector<PointRecord> records;
@@ -381,7 +396,9 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
   auto save = [&](const PointRecord& record, const PointResult* r) {
     writer->appendPoint(record);
     records.push_back(record);
-    if (o.json) std::printf("%s\n", studyPointJson(record, r).c_str());
+    if (o.json)
+      std::printf("%s\n",
+                  studyPointJson(record, r, containers[static_cast<std::size_t>(record.caseIndex)]).c_str());
     char what[160];
     std::snprintf(what, sizeof what, "f = %.4g Hz, Gamma = %.4g: eta* = %.4f, %s", record.frequencyHz,
                   record.gamma, record.etaStar, record.motionMode.c_str());
