@@ -7,6 +7,7 @@ namespace pdamp {
 
 int runCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
+int plotCommand(const std::vector<std::string>& args);
 int collideCommand(const std::vector<std::string>& args);
 int corCommand(const std::vector<std::string>& args);
 int showCommand(const std::vector<std::string>& args);

@@ -18,6 +18,8 @@ void usage(std::FILE* out) {
       "      [--series] [--snapshots none|crossings|N]  also record time series, particle snapshots\n"
       "  snapshot RESULTS.h5 [--point K] [--crossing +|-] [--snapshot M] [--relative|--absolute|--both]\n"
       "           [--out FILE.png]  velocity picture of a particle snapshot (Python matplotlib)\n"
+      "  plot RESULTS.h5 [--out-dir DIR] [--format png|pdf|both] [--what etastar|modes|split|all]\n"
+      "      maps over f and Gamma: eta* with strokes and X_opt, motion modes, normal/friction split\n"
       "  collide --pair sphere-sphere|sphere-wall --material NAME [--wall-material NAME]\n"
       "          --radius R --restitution E --speed V [--integrator gear5|verlet] [--dt DT] [--json]\n"
       "      one binary impact with the run's contact code: measured restitution and contact time\n"
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return pdamp::runCommand(args);
     if (cmd == "snapshot") return pdamp::snapshotCommand(args);
+    if (cmd == "plot") return pdamp::plotCommand(args);
     if (cmd == "collide") return pdamp::collideCommand(args);
     if (cmd == "cor") return pdamp::corCommand(args);
     if (cmd == "show") return pdamp::showCommand(args);

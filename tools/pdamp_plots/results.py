@@ -2,6 +2,11 @@
 
 Only what the plots need, in SI units and numpy arrays. A file that is not a pdamp results file, of a newer
 format version, or lacking what was asked for raises ResultsError with a message naming the file.
+
+`Results.point(k)` and the snapshot readers address a point by its row (the `/series/NNNN` and
+`/snapshots/NNNN` numbering). `Results.table()` reads every finished row at once, with its place in the study
+(item, case, excitation point, realisation), sorted by item; files written before those datasets existed
+read as one case, realisation 0, the points in row order.
 """
 
 import os
@@ -52,6 +57,68 @@ class Point:
 
 
 @dataclass
+class PointTable:
+    """Every finished row of /points as arrays of one length, sorted by item_id (row order without it).
+
+    `row` is each entry's row in the file. `present` names the study datasets the file holds (item_id,
+    case_index, point_index, realisation, case_label); the others were filled in: item_id and point_index
+    with the row, case_index and realisation with 0, case_label with "".
+    """
+
+    row: np.ndarray  # int
+    item_id: np.ndarray  # int
+    case_index: np.ndarray  # int
+    point_index: np.ndarray  # int
+    realisation: np.ndarray  # int
+    case_label: np.ndarray  # str (object)
+    case_parameters: np.ndarray  # str (object)
+    frequency_hz: np.ndarray
+    gamma: np.ndarray
+    amplitude_m: np.ndarray
+    eta_star: np.ndarray
+    loss_factor: np.ndarray
+    m_eff_ratio: np.ndarray
+    dissipation_normal_J: np.ndarray
+    dissipation_friction_J: np.ndarray
+    motion_mode: np.ndarray  # str (object)
+    motion_mode_metrics: np.ndarray  # str (object): the classifier's numbers as JSON, "" when none
+    present: frozenset
+
+    def __len__(self) -> int:
+        return int(self.row.size)
+
+    def take(self, index) -> "PointTable":
+        """The entries at `index` (an index array or a boolean mask), in that order."""
+        values = {name: getattr(self, name)[index] for name in TABLE_ARRAYS}
+        return PointTable(present=self.present, **values)
+
+
+TABLE_ARRAYS = ("row", "item_id", "case_index", "point_index", "realisation", "case_label", "case_parameters",
+                "frequency_hz", "gamma", "amplitude_m", "eta_star", "loss_factor", "m_eff_ratio",
+                "dissipation_normal_J", "dissipation_friction_J", "motion_mode", "motion_mode_metrics")
+STUDY_DATASETS = ("item_id", "case_index", "point_index", "realisation", "case_label")
+
+
+@dataclass
+class ContainerNumbers:
+    """The first case's container against its bed (paper Eq. 21), as far as the file records them; None for
+    what it does not."""
+
+    n_max: Optional[int]
+    kappa: Optional[float]
+    clearance_m: Optional[float]  # h
+    length_m: Optional[float]  # L along the excitation
+
+    def clearance(self) -> Optional[float]:
+        """h: as stored, else kappa L; None if neither is recorded (or not positive)."""
+        if self.clearance_m is not None and self.clearance_m > 0:
+            return self.clearance_m
+        if self.kappa is not None and self.length_m is not None and self.kappa > 0 and self.length_m > 0:
+            return self.kappa * self.length_m
+        return None
+
+
+@dataclass
 class Snapshot:
     index: int
     time_s: float
@@ -59,6 +126,27 @@ class Snapshot:
     radius: np.ndarray  # (n,) [m]
     velocity: Optional[np.ndarray]  # (n, 3) [m/s] or None
     relative_velocity: Optional[np.ndarray]  # (n, 3) [m/s] or None
+
+
+def _int_attr(attrs, name) -> Optional[int]:
+    v = attrs.get(name)
+    if v is None or np.size(v) != 1:
+        return None
+    try:
+        return int(np.asarray(v).item())
+    except (TypeError, ValueError):
+        return None
+
+
+def _float_attr(attrs, name) -> Optional[float]:
+    v = attrs.get(name)
+    if v is None or np.size(v) != 1:
+        return None
+    try:
+        x = float(np.asarray(v).item())
+    except (TypeError, ValueError):
+        return None
+    return x if np.isfinite(x) else None
 
 
 class Results:
@@ -90,6 +178,11 @@ class Results:
         g = attrs.get("gravity_m_s2")
         self.gravity = np.asarray(g, dtype=float) if g is not None and np.size(g) == 3 else DEFAULT_GRAVITY
         self.point_count = int(self.file["points"].attrs.get("count", 0)) if "points" in self.file else 0
+        # Items of the whole study (0 or absent: not recorded), to tell how far a run got.
+        self.item_count = int(attrs.get("item_count", 0) or 0)
+        self.container = ContainerNumbers(n_max=_int_attr(attrs, "n_max"), kappa=_float_attr(attrs, "kappa"),
+                                          clearance_m=_float_attr(attrs, "clearance_m"),
+                                          length_m=_float_attr(attrs, "length_m"))
 
     def __enter__(self):
         return self
@@ -112,6 +205,49 @@ class Results:
         return Point(index=k, frequency_hz=float(p["frequency_hz"][k]), gamma=float(p["gamma"][k]),
                      amplitude_m=float(p["amplitude_m"][k]), direction=np.asarray(p["direction"][k], dtype=float),
                      motion_mode=mode.decode() if isinstance(mode, bytes) else str(mode), dt_s=float(p["dt_s"][k]))
+
+    def table(self) -> PointTable:
+        """Every finished row (the first `count` of /points), sorted by item_id when the file has it."""
+        if "points" not in self.file:
+            raise ResultsError(f"{self.path}: damaged results file: the group /points is missing")
+        p = self.file["points"]
+        n = self.point_count
+        for name in ("frequency_hz", "gamma", "eta_star"):
+            if name not in p:
+                raise ResultsError(f"{self.path}: damaged results file: dataset /points/{name} is missing")
+            if p[name].shape[0] < n:
+                raise ResultsError(f"{self.path}: damaged results file: /points/{name} has {p[name].shape[0]} "
+                                   f"rows, the table counts {n}")
+
+        def usable(name):
+            return name in p and p[name].shape[0] >= n
+
+        def floats(name):
+            return np.asarray(p[name][:n], dtype=float) if usable(name) else np.full(n, np.nan)
+
+        def ints(name, default):
+            return np.asarray(p[name][:n], dtype=np.int64) if usable(name) else default.copy()
+
+        def strings(name):
+            if not usable(name):
+                return np.full(n, "", dtype=object)
+            return np.array([v.decode() if isinstance(v, bytes) else str(v) for v in p[name][:n]], dtype=object)
+
+        rows = np.arange(n, dtype=np.int64)
+        zeros = np.zeros(n, dtype=np.int64)
+        t = PointTable(row=rows, item_id=ints("item_id", rows), case_index=ints("case_index", zeros),
+                       point_index=ints("point_index", rows), realisation=ints("realisation", zeros),
+                       case_label=strings("case_label"), case_parameters=strings("case_parameters"),
+                       frequency_hz=floats("frequency_hz"), gamma=floats("gamma"), amplitude_m=floats("amplitude_m"),
+                       eta_star=floats("eta_star"), loss_factor=floats("loss_factor"),
+                       m_eff_ratio=floats("m_eff_ratio"), dissipation_normal_J=floats("dissipation_normal_J"),
+                       dissipation_friction_J=floats("dissipation_friction_J"), motion_mode=strings("motion_mode"),
+                       motion_mode_metrics=strings("motion_mode_metrics"),
+                       present=frozenset(name for name in STUDY_DATASETS if usable(name)))
+        if "item_id" in t.present:
+            # Threads and ranks finish out of order: the item is the point's fixed place in the study.
+            t = t.take(np.argsort(t.item_id, kind="stable"))
+        return t
 
     def _snapshot_groups(self, k: int):
         """The whole snapshots of point k (those whose `particles` attribute was written), in order."""
