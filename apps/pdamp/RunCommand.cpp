@@ -399,6 +399,7 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
     if (o.json)
       std::printf("%s\n",
                   studyPointJson(record, r, containers[static_cast<std::size_t>(record.caseIndex)]).c_str());
+    std::fflush(stdout); // one line per finished point, as it finishes, also into a pipe or file
     char what[160];
     std::snprintf(what, sizeof what, "f = %.4g Hz, Gamma = %.4g: eta* = %.4f, %s", record.frequencyHz,
                   record.gamma, record.etaStar, record.motionMode.c_str());
