@@ -1,0 +1,32 @@
+# Fig. 9 of Meyer & Seifried (an experiment there, simulated here): reduced loss factor of 40, 58 and 62
+# steel spheres of radius 5 mm in the 4 cm aluminium cube, shaken horizontally.
+# Sweeps: the particle count (40, 58, 62) on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log):
+# 3 cases x 108 points.
+# Compare with (Sect. 4.1.1): similar contours, shifted; the bouncing-bed optimum moves to lower strokes as the
+# count rises (Table 2: Eq. (18) gives 4.90, 1.37, 0.59 mm, the experiment -, 2.50, 0.16 mm; for 40 spheres the
+# optimum lies outside the grid); eta* of about 0.5 at the local-to-global transition (Gamma ~ 3) for all
+# three, and above 500 Hz more spheres do better (eta* even above 1). The paper's N_max is 65, pdamp's 66.
+# Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
+# restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
+# Run time here: about 3 x 1-3 min on 2 cores (3 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+name: fig09-particle-number
+container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
+particles: [{count: 58, radius: 0.005, material: S235}]
+materials:
+  S235:   {density: 7800, youngs_modulus: 208e9,  poisson_ratio: 0.30}
+  AL6060: {density: 2702, youngs_modulus: 67.7e9, poisson_ratio: 0.33}
+contact:
+  normal: gonthier
+  restitution:
+    S235-S235: {table: ../../assets/cor/S235-S235_r5mm.csv}
+    S235-AL6060: {table: ../../assets/cor/S235-AL6060_r5mm.csv}
+  friction: {model: sliding, mu: 0.1}
+excitation:
+  direction: [1, 0, 0]
+  grid:
+    frequency_hz: {from: 40, to: 1000, count: 9, spacing: log}
+    gamma: {from: 1, to: 40, count: 12, spacing: log}
+gravity: [0, 0, -9.81]
+simulation: {periods: 25, discard_periods: 5, realisations: 1, integrator: gear5, dt: auto, seed: 1}
+sweep:
+  particles.0.count: [40, 58, 62]

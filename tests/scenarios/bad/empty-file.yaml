@@ -1,0 +1,1 @@
+# a file holding nothing but this comment | expect: the scenario is empty

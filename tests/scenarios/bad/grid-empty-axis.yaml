@@ -1,0 +1,16 @@
+# a grid whose frequency axis is an empty list | expect: is an empty list: a grid axis needs at least one value | line: 12 | key: excitation.grid.frequency_hz
+name: bad-grid-empty-axis
+container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
+particles: [{count: 4, radius: 0.005, material: S235}]
+materials:
+  S235:   {density: 7800, youngs_modulus: 208e9,  poisson_ratio: 0.30}
+  AL6060: {density: 2702, youngs_modulus: 67.7e9, poisson_ratio: 0.33}
+contact: {normal: gonthier, restitution: 0.8, friction: {model: sliding, mu: 0.1}}
+excitation:
+  direction: [1, 0, 0]
+  grid:
+    frequency_hz: []
+    gamma: {from: 1, to: 40, count: 12, spacing: log}
+gravity: [0, 0, -9.81]
+simulation: {periods: 2, discard_periods: 1}
+initial_state: {fill: ordered}

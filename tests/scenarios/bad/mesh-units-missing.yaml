@@ -1,0 +1,15 @@
+# a container mesh without units | expect: required key 'units' is missing | line: 5 | key: container.mesh.units
+name: bad-mesh-units-missing
+container:
+  shape: mesh
+  mesh: {file: ../../../assets/meshes/cube_40mm.stl}
+  material: AL6060
+particles: [{count: 4, radius: 0.005, material: S235}]
+materials:
+  S235:   {density: 7800, youngs_modulus: 208e9,  poisson_ratio: 0.30}
+  AL6060: {density: 2702, youngs_modulus: 67.7e9, poisson_ratio: 0.33}
+contact: {normal: gonthier, restitution: 0.8, friction: {model: sliding, mu: 0.1}}
+excitation: {direction: [1, 0, 0], frequency_hz: 100, gamma: 10}
+gravity: [0, 0, -9.81]
+simulation: {periods: 2, discard_periods: 1}
+initial_state: {fill: ordered}

@@ -1,0 +1,14 @@
+# a per-pair restitution for a material that is not defined | expect: a per-pair restitution key must be MATERIAL-MATERIAL (materials: AL6060, S235) or 'default', got 'S235-S355' | line: 9 | key: contact.restitution.S235-S355
+name: bad-restitution-unknown-pair
+container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
+particles: [{count: 4, radius: 0.005, material: S235}]
+materials:
+  S235:   {density: 7800, youngs_modulus: 208e9,  poisson_ratio: 0.30}
+  AL6060: {density: 2702, youngs_modulus: 67.7e9, poisson_ratio: 0.33}
+contact:
+  restitution: {S235-S355: 0.7, default: 0.8}
+  friction: {model: sliding, mu: 0.1}
+excitation: {direction: [1, 0, 0], frequency_hz: 100, gamma: 10}
+gravity: [0, 0, -9.81]
+simulation: {periods: 2, discard_periods: 1}
+initial_state: {fill: ordered}
