@@ -1,6 +1,7 @@
 // `pdamp design`: the bouncing-bed design rule (paper Eqs. 18-21) for a scenario's container and bed:
 // relative clearance, optimal stroke, the loss at the optimum and eta* against the stroke.
 #include "analysis/BouncingBed.h"
+#include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/JsonLine.h"
 #include "containers/Capacity.h"
@@ -23,16 +24,47 @@ namespace pdamp {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr const char* kUsage =
-    "usage: pdamp design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set KEY=VALUE]... [--json]";
+constexpr const char* kUsage = "usage: pdamp design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set "
+                               "KEY=VALUE]... [--results FILE.h5] "
+                               "[--json]";
 
 struct DesignOptions {
   std::string scenario;
   std::optional<int> nMax;
   std::optional<double> frequencyHz;
   std::vector<std::string> overrides;
+  std::string results; // a simulated map of this scenario: its optimal stroke beside the predicted one
   bool json = false;
 };
+
+// The simulated bouncing-bed optimum of a map: the point of highest eta* among those classified bouncing bed
+// (or a transition nearest it); if the classifier found none, among the points whose stroke is at least
+// X_opt / 2, where the lump model applies at all.
+struct SimulatedOptimum {
+  bool found = false;
+  PointRecord point;
+  std::string selection;
+};
+
+SimulatedOptimum simulatedOptimum(const std::string& path, double xOpt) {
+  const ResultsReader r(path);
+  SimulatedOptimum best;
+  for (int pass = 0; pass < 2 && !best.found; ++pass) {
+    for (const PointRecord& p : r.points()) {
+      const bool bouncing = p.motionMode == "bouncing-bed" ||
+                            (p.motionMode == "transition" &&
+                             p.motionModeMetrics.find("\"nearest\": \"bouncing-bed\"") != std::string::npos);
+      const bool eligible = pass == 0 ? bouncing : p.amplitude >= 0.5 * xOpt;
+      if (eligible && (!best.found || p.etaStar > best.point.etaStar)) {
+        best.found = true;
+        best.point = p;
+      }
+    }
+    best.selection =
+        pass == 0 ? "bouncing-bed points" : "points with X >= X_opt/2 (no bouncing bed classified)";
+  }
+  return best;
+}
 
 int parseCount(const std::string& flag, const std::string& text) {
   errno = 0;
@@ -67,11 +99,13 @@ DesignOptions parseDesign(const std::vector<std::string>& args) {
       o.frequencyHz = parsePositive(a, value("--frequency-hz"));
     else if (a == "--set")
       o.overrides.push_back(value("--set"));
+    else if (a == "--results")
+      o.results = value("--results");
     else if (a.rfind("--set=", 0) == 0)
       o.overrides.push_back(a.substr(6));
     else if (!a.empty() && a[0] == '-')
       throw InputError("pdamp design: unknown option '" + a +
-                       "'; allowed: --n-max N, --frequency-hz F, --set KEY=VALUE, --json");
+                       "'; allowed: --n-max N, --frequency-hz F, --set KEY=VALUE, --results FILE.h5, --json");
     else if (o.scenario.empty())
       o.scenario = a;
     else
@@ -155,6 +189,9 @@ int designCommand(const std::vector<std::string>& args) {
     scenarioRow = strokeRow(s.excitation.amplitude, d, in.bedMass);
   }
   const char axisName = "xyz"[axis];
+  const SimulatedOptimum sim = o.results.empty() ? SimulatedOptimum{} : simulatedOptimum(o.results, d.xOpt);
+  if (!o.results.empty() && !sim.found)
+    throw InputError(o.results, 0, "", "the results file has no point to compare with (empty map?)");
 
   if (o.json) {
     JsonLine j;
@@ -168,6 +205,13 @@ int designCommand(const std::vector<std::string>& args) {
     std::string arr;
     for (const auto& r : rows) arr += (arr.empty() ? "" : ",") + rowJson(r);
     j.raw("strokes", "[" + arr + "]");
+    if (sim.found)
+      j.number("x_opt_simulated_m", sim.point.amplitude)
+          .number("x_opt_simulated_ratio", sim.point.amplitude / d.xOpt)
+          .number("eta_star_simulated_max", sim.point.etaStar)
+          .number("frequency_hz_simulated_max", sim.point.frequencyHz)
+          .number("gamma_simulated_max", sim.point.gamma)
+          .text("simulated_selection", sim.selection);
     std::printf("%s\n", j.str().c_str());
     return 0;
   }
@@ -210,6 +254,12 @@ int designCommand(const std::vector<std::string>& args) {
           "  the scenario's stroke is below X_opt: the lump model does not apply there (the bed spreads "
           "and dissipates little)\n");
   }
+  if (sim.found)
+    std::printf(
+        "  simulated (%s): eta* peaks at %.4f at f = %.4g Hz, Gamma = %.4g, stroke X = %.4g mm = %.2f "
+        "X_opt (%s)\n",
+        o.results.c_str(), sim.point.etaStar, sim.point.frequencyHz, sim.point.gamma,
+        1e3 * sim.point.amplitude, sim.point.amplitude / d.xOpt, sim.selection.c_str());
   if (s.gravity.norm() > 0.0 && std::abs(s.excitation.direction.dot(s.gravity.normalized())) > 0.5)
     std::printf(
         "  note: the shaking axis is along gravity; the rule assumes zero gravity and is rougher here\n");
