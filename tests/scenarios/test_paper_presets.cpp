@@ -1,9 +1,12 @@
 // Every shipped scenario file loads and expands into the study it is meant to be: scenarios/baseline.yaml,
 // each preset in scenarios/paper/ and each example in scenarios/examples/ (if that directory exists) goes
 // through loadStudy, and its case count, points per case and realisations are checked against the table
-// below. A file in those directories that the table does not list fails too, so a new preset needs its entry
-// (and its line in scenarios/README.md).
+// below, as is whether each case's bed fits its container (pdamp's N_max, checked before any bed is
+// prepared). A file in those directories that the table does not list fails too, so a new preset needs its
+// entry (and its line in scenarios/README.md).
+#include "containers/Capacity.h"
 #include "engine/core/Errors.h"
+#include "scenarios/ModelSetup.h"
 #include "scenarios/Study.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +26,9 @@ struct Expected {
   int cases;
   int pointsPerCase;
   int realisations;
+  // Cases whose bed is larger than pdamp's N_max for the container, so that the run stops at the bed with
+  // an input error: a limit of pdamp the preset's header explains (0 for every runnable file).
+  int overCapacity = 0;
 };
 
 // The paper's grid is 9 frequencies x 12 Gammas = 108 points.
@@ -36,7 +42,11 @@ const std::vector<Expected>& expectedStudies() {
       {"paper/fig09-particle-number.yaml", 3, kPaperGrid, 1},
       {"paper/fig10-particle-radius.yaml", 3, kPaperGrid, 1},
       {"paper/fig12-particle-material.yaml", 3, kPaperGrid, 1},
-      {"paper/fig14-cuboids.yaml", 6, kPaperGrid, 1},
+      // The paper puts 58 spheres of 5 mm into each cuboid; pdamp's ordered layers (square and hollow layers
+      // in turn) hold only 53 in the 2 cm high cuboid II and 55 in the 2 x 4 cm based cuboid III, where
+      // square-on-square stacking holds 64: those four cases stop at the bed until the fill and N_max know
+      // that stacking.
+      {"paper/fig14-cuboids.yaml", 6, kPaperGrid, 1, 4},
       {"paper/fig15-horizontal-layers.yaml", 2, kPaperGrid, 1},
       {"paper/fig16-orientation.yaml", 3, kPaperGrid, 1},
       {"paper/fig18-cylinder.yaml", 1, kPaperGrid, 1},
@@ -108,6 +118,25 @@ TEST_P(PaperPresets, LoadsAndExpandsAsExpected) {
     }
   }
   EXPECT_EQ(static_cast<int>(study.items.size()), e.cases * e.pointsPerCase * e.realisations) << e.file;
+
+  // The bed must fit: the run refuses a bed above N_max before preparing it (scenarios/BedPreparation).
+  int overCapacity = 0;
+  std::string refused;
+  for (const pdamp::StudyCase& c : study.cases) {
+    if (!c.scenario.initialState.file.empty()) continue; // a bed from a file is not filled
+    const pdamp::ModelSetup m = pdamp::makeModelSetup(c.scenario);
+    const pdamp::Vec3 g = m.settings.gravity;
+    const pdamp::Vec3 down = g.norm() > 0.0 ? pdamp::Vec3(g.normalized()) : pdamp::Vec3(0, 0, -1);
+    const int nMax = pdamp::capacity(*m.container, m.maxRadius, down);
+    int n = 0;
+    for (const auto& group : c.scenario.particles) n += group.count;
+    if (n > nMax) {
+      ++overCapacity;
+      refused += "\n  " + (c.label.empty() ? std::string("the scenario") : c.label) + ": " + std::to_string(n) +
+                 " spheres, N_max " + std::to_string(nMax);
+    }
+  }
+  EXPECT_EQ(overCapacity, e.overCapacity) << e.file << ": cases whose bed does not fit:" << refused;
 }
 
 std::string testName(const ::testing::TestParamInfo<Expected>& info) {
