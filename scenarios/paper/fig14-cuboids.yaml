@@ -12,6 +12,9 @@
 # III-x not better than the cube.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
+# Limit: pdamp checks a bed against the capacity of its ordered layers before filling; in the cuboids with a
+# 2 cm edge those layers lose their hollow layers and hold fewer than 58 spheres, so 4 of the 6 cases stop
+# with an input error naming the capacity (tests/scenarios/test_paper_presets.cpp counts them).
 # Run time here: about 6 x 1-3 min on 2 cores (6 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
 name: fig14-cuboids
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}

@@ -132,8 +132,8 @@ TEST_P(PaperPresets, LoadsAndExpandsAsExpected) {
     for (const auto& group : c.scenario.particles) n += group.count;
     if (n > nMax) {
       ++overCapacity;
-      refused += "\n  " + (c.label.empty() ? std::string("the scenario") : c.label) + ": " + std::to_string(n) +
-                 " spheres, N_max " + std::to_string(nMax);
+      refused += "\n  " + (c.label.empty() ? std::string("the scenario") : c.label) + ": " +
+                 std::to_string(n) + " spheres, N_max " + std::to_string(nMax);
     }
   }
   EXPECT_EQ(overCapacity, e.overCapacity) << e.file << ": cases whose bed does not fit:" << refused;
