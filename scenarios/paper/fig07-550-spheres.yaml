@@ -1,18 +1,19 @@
-# Fig. 7 of Meyer & Seifried: reduced loss factor (top) and motion modes (bottom) of 550 steel (S235)
-# spheres of radius 2.5 mm in the 4 cm aluminium (AL6060) cube, shaken horizontally (along x).
-# Sweeps: nothing but the paper's excitation grid, 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing):
-# 1 case x 108 points.
+# Fig. 7 of Meyer & Seifried: reduced loss factor (top) and motion modes (bottom) of 550 steel (S235) spheres
+# of radius 2.5 mm in the 4 cm aluminium (AL6060) cube, shaken horizontally (along x).
+# Sweeps: nothing but the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing): 1 case x 108
+# points.
 # Compare with (Sect. 3.3): solid-like only at 40 Hz, Gamma = 1 (eta* = 0.22, m_eff = 0.88 m_bed); local
 # fluidisation at 40-250 Hz, Gamma <= 2 (eta* = 0.2-0.35); global fluidisation over a large area (eta* =
-# 0.2-0.5, the medium values at the local-to-global transition near Gamma = 3); bouncing bed and decoupled
-# for Gamma >= 10, decoupled above 150 Hz (eta* = 0.05-0.15, m_eff down to 0.45 m_bed); bouncing-bed
-# contours follow lines of constant stroke, optimum at X_opt = 0.76 mm in the DEM against 0.51 mm from
-# Eq. (18), with about 80 % of the loss of Eq. (19). Eq. (21) with the paper's N_max = 573 gives kappa = 0.04;
-# pdamp's ordered layers hold 565, so kappa = 0.027 and X_opt = 0.34 mm here (`pdamp design`).
+# 0.2-0.5, the medium values at the local-to-global transition near Gamma = 3); bouncing bed and decoupled for
+# Gamma >= 10, decoupled above 150 Hz (eta* = 0.05-0.15, m_eff down to 0.45 m_bed); bouncing-bed contours
+# follow lines of constant stroke, optimum at X_opt = 0.76 mm in the DEM against 0.51 mm from Eq. (18), with
+# about 80 % of the loss of Eq. (19). Eq. (21) with the paper's N_max = 573 gives kappa = 0.04; pdamp's
+# ordered layers hold 565, so kappa = 0.027 and X_opt = 0.34 mm here (`pdamp design`).
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the e(v) tables of the
 # impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
-# (docs/fea.md, "Other radii"): tables for r = 2.5 mm come from `pdamp cor --radius 0.0025 ...`.
-# Run time here: about 1-2 h per case on 2 cores (7 points of the Fig. 7 case took 1-2 min each on one core, plus one bed preparation of about 8 min; the full map was not run here).
+# (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
+# Run time here: about 1 h: 40 min to fill the nearly full cube, 26 min for the 108 points, on one thread;
+# both cores roughly halve it. An estimate from single points (scenarios/README.md).
 name: fig07-550-spheres
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 550, radius: 0.0025, material: S235}]

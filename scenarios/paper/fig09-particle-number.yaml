@@ -1,14 +1,16 @@
-# Fig. 9 of Meyer & Seifried (an experiment there, simulated here): reduced loss factor of 40, 58 and 62
-# steel spheres of radius 5 mm in the 4 cm aluminium cube, shaken horizontally.
-# Sweeps: the particle count (40, 58, 62) on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log):
-# 3 cases x 108 points.
-# Compare with (Sect. 4.1.1): similar contours, shifted; the bouncing-bed optimum moves to lower strokes as the
-# count rises (Table 2: Eq. (18) gives 4.90, 1.37, 0.59 mm, the experiment -, 2.50, 0.16 mm; for 40 spheres the
-# optimum lies outside the grid); eta* of about 0.5 at the local-to-global transition (Gamma ~ 3) for all
-# three, and above 500 Hz more spheres do better (eta* even above 1). The paper's N_max is 65, pdamp's 66.
+# Fig. 9 of Meyer & Seifried (an experiment there, simulated here): reduced loss factor of 40, 58 and 62 steel
+# spheres of radius 5 mm in the 4 cm aluminium cube, shaken horizontally.
+# Sweeps: the particle count (40, 58, 62) on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log
+# spacing): 3 cases x 108 points.
+# Compare with (Sect. 4.1.1): similar contours, shifted; the bouncing-bed optimum moves to lower strokes as
+# the count rises (Table 2: Eq. (18) gives 4.90, 1.37, 0.59 mm, the experiment -, 2.50, 0.16 mm; for 40
+# spheres the optimum lies outside the grid); eta* of about 0.5 at the local-to-global transition (Gamma ~ 3)
+# for all three, and above 500 Hz more spheres do better (eta* even above 1). The paper's N_max is 65, pdamp's
+# 66.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 3 x 1-3 min on 2 cores (3 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 5 min (1.5-2 min per case), on one thread; both cores roughly halve it. An estimate
+# from single points (scenarios/README.md).
 name: fig09-particle-number
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

@@ -1,21 +1,24 @@
 # Fig. 14 of Meyer & Seifried: reduced loss factor of 58 steel spheres of radius 5 mm in cuboids of the cube's
 # volume (64 cm^3) with edges of 2, 4 and 8 cm (Fig. 13), each shaken along either horizontal edge.
 # Sweeps: three cuboids (variants; pdamp's z is up) x two in-plane excitation directions (x, y) on the paper's
-# grid 40-1000 Hz x Gamma 1-40 (9 x 12, log): 6 cases x 108 points. The paper's panels:
-#   I   [2, 8, 4] cm (4 cm high): along x the short edge (a), along y the long edge (c)
-#   II  [4, 8, 2] cm (2 cm high, two layers): along x the medium edge (b), along y the long edge (c)
-#   III [2, 4, 8] cm (8 cm high): along x the short edge (a, the paper's III-x), along y the medium edge (b,
-#       the paper's III-z)
+# grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing): 6 cases x 108 points. The paper's panels:
+#  I   [2, 8, 4] cm (4 cm high): along x the short edge (a), along y the long edge (c)
+#  II  [4, 8, 2] cm (2 cm high, two layers): along x the medium edge (b), along y the long edge (c)
+#  III [2, 4, 8] cm (8 cm high): along x the short edge (a, the paper's III-x), along y the medium edge (b,
+#      the paper's III-z)
 # Compare with (Sect. 4.1.3): in the bouncing bed large differences in magnitude and optimal stroke; shaking
-# along the short edge (a) gives the highest eta*, the medium and long edges (b, c) lower values than the cube,
-# and their optimal strokes do not fit Eq. (18); in the fluidisation modes cuboid II is lowest, III-z highest,
-# III-x not better than the cube.
+# along the short edge (a) gives the highest eta*, the medium and long edges (b, c) lower values than the
+# cube, and their optimal strokes do not fit Eq. (18); in the fluidisation modes cuboid II is lowest, III-z
+# highest, III-x not better than the cube.
+# Cuboids II and III do not run yet: pdamp fills a bed in ordered layers, square and hollow in turn, and
+# refuses a bed above that fill's N_max, which is 53 spheres of 5 mm in cuboid II and 55 in cuboid III (62 in
+# cuboid I), while square-on-square stacking holds the paper's 58 in both (64 sites). The run stops with an
+# input error naming the capacity at the first case of cuboid II; cuboid I comes first and its results are
+# kept (tests/scenarios/test_paper_presets.cpp counts the four cases).
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Limit: pdamp checks a bed against the capacity of its ordered layers before filling; in the cuboids with a
-# 2 cm edge those layers lose their hollow layers and hold fewer than 58 spheres, so 4 of the 6 cases stop
-# with an input error naming the capacity (tests/scenarios/test_paper_presets.cpp counts them).
-# Run time here: about 6 x 1-3 min on 2 cores (6 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 12 min for cuboid I (6 min per case; II and III stop, see above), on one thread; both
+# cores roughly halve it. An estimate from single points (scenarios/README.md).
 name: fig14-cuboids
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

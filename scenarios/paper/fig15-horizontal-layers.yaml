@@ -1,13 +1,14 @@
 # Fig. 15 of Meyer & Seifried: reduced loss factor of 56 steel spheres of radius 5 mm in the 4 cm aluminium
 # cube with three horizontal plates of zero thickness (four compartments 1 cm high, one layer of 14 spheres
 # each) against the plain cube, shaken horizontally.
-# Sweeps: layers (3 plates) and no layers on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log):
-# 2 cases x 108 points.
+# Sweeps: layers (3 plates) and no layers on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log
+# spacing): 2 cases x 108 points.
 # Compare with (Sect. 4.1.3): the bouncing bed is hardly influenced (slightly higher with layers); in the
 # fluidisation area (1 < Gamma < 5) the modes do not exist with layers and eta* is very low.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 2 x 1-3 min on 2 cores (2 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 6 min (4.5 min with layers, 1.5 min without), on one thread; both cores roughly halve
+# it. An estimate from single points (scenarios/README.md).
 name: fig15-horizontal-layers
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 56, radius: 0.005, material: S235}]

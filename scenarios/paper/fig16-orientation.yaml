@@ -1,13 +1,15 @@
 # Fig. 16 of Meyer & Seifried: reduced loss factor of 58 steel spheres of radius 5 mm in the 4 cm aluminium
-# cube in three orientations, shaken horizontally along x: rotated 45 deg about the excitation axis x (I),
-# 45 deg about y so that an edge points along the excitation (II), and with a corner pointing along it (III).
-# Sweeps: container.orientation x45, y45, corner on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log):
-# 3 cases x 108 points. The unrotated reference is the standard case of fig22/fig24 (and fig09's 58).
-# Compare with (Sect. 4.1.3): all three very similar to the unrotated cube; only the fluidisation modes might be
-# a little affected.
+# cube in three orientations, shaken horizontally along x: rotated 45 deg about the excitation axis x (I), 45
+# deg about y so that an edge points along the excitation (II), and with a corner pointing along it (III).
+# Sweeps: container.orientation x45, y45, corner on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points,
+# log spacing): 3 cases x 108 points. The unrotated reference is the standard case of fig22 and fig24 (and
+# fig09's 58 spheres).
+# Compare with (Sect. 4.1.3): all three very similar to the unrotated cube; only the fluidisation modes might
+# be a little affected.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 3 x 1-3 min on 2 cores (3 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 6 min (1.5-2 min per case), on one thread; both cores roughly halve it. An estimate
+# from single points (scenarios/README.md).
 name: fig16-orientation
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

@@ -4,13 +4,16 @@
 # The paper's 312 g of steel powder (radius 0.2-0.4 mm, about 350 000 particles) is out of reach here. The
 # stand-in keeps what the figure is about, the clearance: 410 steel spheres of 2.5 mm (209 g) at the nominal
 # height (cap_offset 0), where pdamp's ordered layers hold N_max = 446, so Eq. (21) gives kappa = 0.081 and a
-# clearance of 4.04 mm along the axis (X_opt = 1.29 mm from Eq. (18); check with `pdamp design`).
-# Sweeps: nothing but the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log): 1 case x 108 points.
+# clearance of 4.04 mm along the axis (X_opt = 1.28 mm from Eq. (18); check with `pdamp design`).
+# Sweeps: nothing but the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing): 1 case x 108
+# points.
 # Compare with (Sect. 4.1.3): the same characteristics as Fig. 7; the bouncing-bed optimum at about 1.5 mm,
 # close to the 1.27 mm of Eq. (18), so the clearance can be set accurately with the cap.
-# Contact: the paper's standard setting, mu = 0.1 and the FEA e(v) tables for r = 5 mm (at 2.5 mm the spheres
-# bounce somewhat more; docs/fea.md, "Other radii").
-# Run time here: about 1-2 h per case on 2 cores (7 points of the Fig. 7 case took 1-2 min each on one core, plus one bed preparation of about 8 min; the full map was not run here).
+# Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the e(v) tables of the
+# impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
+# (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
+# Run time here: about 45 min on one thread (6 min to fill and tip over the bed, 38 min for the 108 points);
+# both cores roughly halve it. An estimate from single points (scenarios/README.md).
 name: fig18-cylinder
 container:
   shape: cylinder
@@ -33,3 +36,6 @@ excitation:
     gamma: {from: 1, to: 40, count: 12, spacing: log}
 gravity: [0, 0, -9.81]
 simulation: {periods: 25, discard_periods: 5, realisations: 1, integrator: gear5, dt: auto, seed: 1}
+# The random fill of this nearly full lying cylinder does not come to rest within the 3 s of settling (the run
+# stops with a numerical failure); the ordered layers, filled standing on the cap and tipped over, do.
+initial_state: {fill: ordered}

@@ -1,12 +1,13 @@
 # Fig. 19 of Meyer & Seifried: reduced loss factor of 58 spheres of radius 5 mm in the 4 cm aluminium cube,
-# shaken horizontally, with the steel's density replaced by 900 and 19250 kg/m^3 (the PP and tungsten of
-# Table 4), everything else kept.
-# Sweeps: materials.S235.density 7800, 900, 19250 on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log):
-# 3 cases x 108 points.
+# shaken horizontally, with the steel's density replaced by 900 and 19250 kg/m^3 (the PP and tungsten of Table
+# 4), everything else kept.
+# Sweeps: materials.S235.density 7800, 900, 19250 on the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points,
+# log spacing): 3 cases x 108 points.
 # Compare with (Sect. 4.1.4): only minor differences; eta* is independent of the density.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 3 x 1-3 min on 2 cores (3 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 8 min (1.6, 4.6 and 1.7 min per case: light spheres need a shorter step), on one
+# thread; both cores roughly halve it. An estimate from single points (scenarios/README.md).
 name: fig19-density
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

@@ -1,15 +1,16 @@
 # Fig. 24 of Meyer & Seifried: reduced loss factor of 58 steel spheres of radius 5 mm in the 4 cm aluminium
-# cube shaken horizontally (gravity -z, across the excitation), vertically (gravity along the excitation axis:
+# cube shaken horizontally (gravity -z, across the excitation), vertically (gravity along the excitation axis,
 # -x; the cube is the same along every axis) and under zero gravity.
 # Sweeps: gravity [0, 0, -9.81], [-9.81, 0, 0], [0, 0, 0] with the excitation along x on the paper's grid
-# 40-1000 Hz x Gamma 1-40 (9 x 12, log): 3 cases x 108 points. The zero-g bed is filled under standard
-# gravity and shaken without it.
-# Compare with (Sect. 4.1.5): vertically and in zero g the bouncing-bed optimum moves to slightly higher strokes;
-# vertically at Gamma = 1 and f < 350 Hz eta* drops sharply (no relative motion); in zero g the fluidisation
-# modes (Gamma <= 5) vanish and eta* is very low there.
+# 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing): 3 cases x 108 points. The zero-g bed is filled under
+# standard gravity and shaken without it.
+# Compare with (Sect. 4.1.5): vertically and in zero g the bouncing-bed optimum moves to slightly higher
+# strokes; vertically at Gamma = 1 and f < 350 Hz eta* drops sharply (no relative motion); in zero g the
+# fluidisation modes (Gamma <= 5) vanish and eta* is very low there.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 3 x 1-3 min on 2 cores (3 case(s) x 108 points; the constant-e baseline map takes 50 s, the e(v) tables need about 3x more steps).
+# Run time here: about 6 min (1.6-2.2 min per case), on one thread; both cores roughly halve it. An estimate
+# from single points (scenarios/README.md).
 name: fig24-gravity
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

@@ -1,18 +1,20 @@
 # Fig. 25 (top) of Meyer & Seifried (an experiment there, simulated here): reduced loss factor of 464 steel
 # spheres of radius 2.5 mm (236.9 g) in the 4 cm aluminium cube, shaken horizontally: the monodisperse system.
 # The polydisperse system of Fig. 25 (bottom), the same spheres with 117 g of steel powder (radius 0.2-0.4 mm)
-# in their gaps, is left out: the powder is about 130 000 particles with a time step some ten times shorter
+# in their gaps, is left out: the powder is about 130 000 particles with a time step eight times shorter
 # (weeks to months per grid here), and no feasible stand-in plays its part: the gaps of a 2.5 mm bed pass only
 # grains below about 0.4 mm (the throat between three touching spheres is 0.155 R), so coarser grains would
 # lie on top of the bed instead of filling it, a different system.
-# Sweeps: nothing but the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12, log): 1 case x 108 points. The same
-# bed is fig10's r2.5mm case.
+# Sweeps: nothing but the paper's grid 40-1000 Hz x Gamma 1-40 (9 x 12 points, log spacing): 1 case x 108
+# points. The same bed is fig10's r2.5mm case.
 # Compare with (Sect. 4.2): against the polydisperse system, completely different contours: the monodisperse
-# bed has its high eta* in the bouncing-bed area, where the polydisperse one stays low; the polydisperse one is
-# high above 500 Hz up to Gamma = 15 and at 70-250 Hz for Gamma > 10.
-# Contact: the paper's standard setting, mu = 0.1 and the FEA e(v) tables for r = 5 mm (at 2.5 mm the spheres
-# bounce somewhat more; docs/fea.md, "Other radii").
-# Run time here: about 1-2 h per case on 2 cores (7 points of the Fig. 7 case took 1-2 min each on one core, plus one bed preparation of about 8 min; the full map was not run here).
+# bed has its high eta* in the bouncing-bed area, where the polydisperse one stays low; the polydisperse one
+# is high above 500 Hz up to Gamma = 15 and at 70-250 Hz for Gamma > 10.
+# Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the e(v) tables of the
+# impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
+# (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
+# Run time here: about 21 min, on one thread; both cores roughly halve it. An estimate from single points
+# (scenarios/README.md).
 name: fig25-monodisperse-464-spheres
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 464, radius: 0.0025, material: S235}]
