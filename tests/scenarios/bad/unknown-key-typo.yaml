@@ -1,4 +1,4 @@
-# a misspelt key (frequncy_hz for frequency_hz) | expect: unknown key 'frequncy_hz'; allowed: direction, frequency_hz, gamma, amplitude_m, grid, points | line: 9 | key: excitation.frequncy_hz
+# a misspelt key (frequncy_hz for frequency_hz): the loader lists the allowed keys but names no nearest one | expect: unknown key 'frequncy_hz'; allowed: direction, frequency_hz, gamma, amplitude_m, grid, points | line: 9 | key: excitation.frequncy_hz
 name: bad-unknown-key-typo
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 4, radius: 0.005, material: S235}]
