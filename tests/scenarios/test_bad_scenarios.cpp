@@ -150,9 +150,6 @@ protected:
   static void expectRefusedByRun(const fs::path& file, const Header& h, const std::string& name) {
     const fs::path results = dir_ / (name + ".h5");
     const CliResult r = pdamp("run '" + file.string() + "' --out '" + results.string() + "'", dir_ / name);
-    if (h.stage == "study" && r.exitCode == 0)
-      GTEST_SKIP() << "pdamp run ran the file's first case without expanding its sweep, so it did not see: "
-                   << h.what << " (loadStudy refuses it: checked above)";
     EXPECT_EQ(r.exitCode, 2) << r.err;
     const std::vector<std::string> lines = nonEmptyLines(r.err);
     ASSERT_EQ(lines.size(), 1u) << "stderr:\n" << r.err;
