@@ -1,7 +1,6 @@
 #include "scenarios/PointSimulation.h"
 
-#include "analysis/ComplexPower.h"
-#include "analysis/RealisationStats.h"
+#include "analysis/WindowMetrics.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"
@@ -9,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
-#include <span>
+#include <utility>
 #include <vector>
 
 namespace pdamp {
@@ -92,20 +91,11 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   const EnergyTotals t1 = sys.energyTotals();
   const EnergyState s1 = sys.energyState();
 
-  const ComplexPowerResult cp = complexPower(force, velocity, settings.dt, omega, tStart);
-  r.metrics = damperMetrics(cp, omega, r.speedAmplitude, m.bedMass, s.container.mass);
-  // eta* of each measured period alone, for the stationarity check (a drifting window needs more periods).
-  const std::span<const double> allForce(force), allVelocity(velocity);
-  for (int k = 0; k < r.measuredPeriods; ++k) {
-    const std::size_t from = static_cast<std::size_t>(k) * static_cast<std::size_t>(perPeriod);
-    const ComplexPowerResult one =
-        complexPower(allForce.subspan(from, static_cast<std::size_t>(perPeriod)),
-                     allVelocity.subspan(from, static_cast<std::size_t>(perPeriod)), settings.dt, omega,
-                     tStart + static_cast<double>(from) * settings.dt);
-    r.etaStarPerPeriod.push_back(
-        damperMetrics(one, omega, r.speedAmplitude, m.bedMass, s.container.mass).etaStar);
-  }
-  r.trend = trendCheck(r.etaStarPerPeriod);
+  WindowMetrics w = windowMetrics(force, velocity, settings.dt, omega, tStart, perPeriod, r.speedAmplitude,
+                                  m.bedMass, s.container.mass);
+  r.metrics = w.metrics;
+  r.etaStarPerPeriod = std::move(w.etaStarPerPeriod);
+  r.trend = w.trend;
   r.balance = balanceBetween(t0, s0, t1, s1);
   const double periods = r.measuredPeriods;
   r.eDissLedgerPerCycle = r.balance.dissipated() / periods;

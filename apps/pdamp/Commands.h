@@ -13,5 +13,7 @@ int corCommand(const std::vector<std::string>& args);
 int showCommand(const std::vector<std::string>& args);
 int designCommand(const std::vector<std::string>& args);
 int meshCommand(const std::vector<std::string>& args);
+int metricsCommand(const std::vector<std::string>& args);
+int liggghtsCommand(const std::vector<std::string>& args);
 
 } // namespace pdamp

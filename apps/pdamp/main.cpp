@@ -27,8 +27,13 @@ void usage(std::FILE* out) {
       "      [--refinement F]  restitution e(v) by the axisymmetric impact FEA\n"
       "  design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set KEY=VALUE]... [--json]\n"
       "      bouncing-bed design rule: clearance, optimal stroke, loss at the optimum, eta* against stroke\n"
-      "  mesh export SCENARIO.yaml OUT.stl [--units m|mm|in] [--ascii] [--outward] [--lab] [--set KEY=VALUE]...\n"
-      "      write the container the scenario builds (container frame; --lab: as it sits in the lab)\n",
+      "  mesh export SCENARIO.yaml OUT.stl [--units m|mm|in] [--ascii] [--outward] [--lab] [--set "
+      "KEY=VALUE]...\n"
+      "      write the container the scenario builds (container frame; --lab: as it sits in the lab)\n"
+      "  metrics SCENARIO.yaml SERIES.csv [--set KEY=VALUE]... [--json]\n"
+      "      eta*, eta and m_eff of a container-force series from elsewhere, analysed as pdamp run does\n"
+      "  liggghts SCENARIO.yaml OUT_DIR [--state STATE.csv] [--set KEY=VALUE]...\n"
+      "      write a LIGGGHTS input deck of the scenario's point, started from the particle state\n",
       out);
 }
 
@@ -51,6 +56,8 @@ int main(int argc, char** argv) {
     if (cmd == "show") return pdamp::showCommand(args);
     if (cmd == "design") return pdamp::designCommand(args);
     if (cmd == "mesh") return pdamp::meshCommand(args);
+    if (cmd == "metrics") return pdamp::metricsCommand(args);
+    if (cmd == "liggghts") return pdamp::liggghtsCommand(args);
     std::fprintf(stderr, "pdamp: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;
