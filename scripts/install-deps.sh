@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev    # bench/
   libopenmpi-dev openmpi-bin # mpirun -np K pdamp run (optional at build time; tests use 2 ranks)
   python3-matplotlib python3-h5py python3-numpy # pdamp snapshot (tools/pdamp_plots)
+  liggghts            # bench/peers/liggghts and its long test (LIGGGHTS 3.8, never linked)
 )
 
 missing=()

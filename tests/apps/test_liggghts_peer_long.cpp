@@ -1,0 +1,116 @@
+// LIGGGHTS (Debian's liggghts package) runs the deck `pdamp liggghts` writes, and `pdamp metrics` analyses
+// its force: one sphere rolling without slipping on the floor of the shaken box. A uniform sphere rolling on
+// a floor that accelerates at a moves at (2/7) a (the floor's friction F accelerates it, F r / I turns it: F
+// = m a_s, r F = (2/5) m r^2 (a - a_s) / r), so the container's force on it is (2/7) m a in phase with a:
+// m_eff / m_bed = 2/7 and no dissipation. It rolls if mu N exceeds the friction it needs, (2/7) m a_max, i.e.
+// mu > (2/7) Gamma; here mu = 0.5 at Gamma = 1. The sphere starts at the rolling state (v = (2/7) V,
+// omega = -(5/7) V / r about y), so it does not drift. This checks the deck's motion, time origin, start
+// velocities, force sign and units against physics, end to end. Skipped when LIGGGHTS is not installed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace pdamp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPdamp = std::string(PDAMP_BINARY_DIR) + "/pdamp";
+const std::string kBaseline = std::string(PDAMP_SOURCE_DIR) + "/scenarios/baseline.yaml";
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return NAN;
+  }
+  return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
+  if (shell("command -v liggghts > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "LIGGGHTS is not installed (apt-get install liggghts; bench/peers/liggghts/run.sh "
+                    "installs it)";
+  const fs::path dir = fs::path(PDAMP_BINARY_DIR) / "test-liggghts-peer";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const double omega = 2 * std::numbers::pi * 40.0, V = 9.81 / omega, r = 0.005;
+  {
+    std::ofstream state(dir / "state.csv");
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "0,%.17g,7800,0,0,%.17g,%.17g,0,0,0,%.17g,0\n", r, -0.02 + r,
+                  -5.0 / 7.0 * V, -5.0 / 7.0 * V / r);
+    state << "id,radius,density,x,y,z,vx,vy,vz,wx,wy,wz\n" << buf;
+  }
+  const std::string set = " --set particles.0.count=1 --set contact.friction.mu=0.5"
+                          " --set excitation.frequency_hz=40 --set excitation.gamma=1"
+                          " --set simulation.periods=10 --set simulation.discard_periods=4";
+  const fs::path deck = dir / "deck";
+  ASSERT_EQ(shell(kPdamp + " liggghts " + kBaseline + " " + deck.string() + " --state " +
+                  (dir / "state.csv").string() + set + " > " + (dir / "deck.log").string() + " 2>&1"),
+            0)
+      << slurp(dir / "deck.log");
+  ASSERT_EQ(shell("cd " + deck.string() + " && liggghts -in in.liggghts -log log.liggghts > screen.txt 2>&1"),
+            0)
+      << slurp(deck / "screen.txt");
+
+  // fix ave/time's step column as time = step * dt, the deck's dt.
+  const std::string in = slurp(deck / "in.liggghts");
+  const auto at = in.find("\ntimestep ");
+  ASSERT_NE(at, std::string::npos);
+  const double dt = std::strtod(in.c_str() + at + 10, nullptr);
+  {
+    std::ifstream force(deck / "force.txt");
+    std::ofstream csv(deck / "force.csv");
+    csv << "time_s,bed_force_N\n";
+    std::string line;
+    long rows = 0;
+    while (std::getline(force, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream l(line);
+      long step;
+      std::string f;
+      l >> step >> f;
+      char t[64];
+      std::snprintf(t, sizeof t, "%.17g", static_cast<double>(step) * dt);
+      csv << t << "," << f << "\n";
+      ++rows;
+    }
+    ASSERT_GT(rows, 0);
+  }
+  ASSERT_EQ(shell(kPdamp + " metrics " + kBaseline + " " + (deck / "force.csv").string() + " --json" + set +
+                  " > " + (dir / "metrics.json").string() + " 2>&1"),
+            0)
+      << slurp(dir / "metrics.json");
+  const std::string json = slurp(dir / "metrics.json");
+  // The tangential spring's compliance shifts the coupled mass by about (f / f_t)^2, f_t the sphere's
+  // frequency on that spring (kHz): well under 0.1 %. Measured: 0.28573 (2/7 = 0.285714).
+  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio"), 2.0 / 7.0, 1e-3 * 2.0 / 7.0) << json;
+  // No slip, no loss: eta* = 0 up to what is left of the start's settling onto the floor (measured -9e-5);
+  // a slipping sphere would show eta* of order 0.1.
+  EXPECT_LT(std::abs(jsonNumber(json, "eta_star")), 2e-3) << json;
+}
+
+} // namespace
+} // namespace pdamp
