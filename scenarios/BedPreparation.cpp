@@ -1,6 +1,7 @@
 #include "scenarios/BedPreparation.h"
 
 #include "containers/Capacity.h"
+#include "engine/contact/RestitutionModel.h"
 #include "engine/core/Errors.h"
 #include "engine/core/SplitMix.h"
 #include "engine/system/LatticeFill.h"
@@ -10,12 +11,32 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <optional>
+#include <string>
 
 namespace pdamp {
 
 namespace {
+
+constexpr double kRestDrag = 200.0;     // settling drag while the compacted bed comes to rest [1/s]
+constexpr double kRestCheck = 1e-3;     // interval of the quiet checks then [s]
+constexpr double kCalmTime = 0.05;      // after the tap, before the bed's height is measured [s]
+constexpr double kPressStepTime = 5e-3; // per lid step of 1 % of the radius [s]
+
+// The compaction only has to reach a packing, so its contacts use a constant e = 0.8 whatever the
+// scenario's restitution: an e(v) table damps fast impacts so hard that the time step has to shrink about
+// fourfold (TimeStepRule) for nothing the packing would show. The bed comes to rest with the scenario's own
+// contacts afterwards.
+constexpr double kFillRestitution = 0.8;
+
+PairTable compactionTable(const PairTable& real) {
+  std::vector<Material> particles;
+  for (int a = 0; a < real.wallIndex(); ++a) particles.push_back(real.material(a));
+  return PairTable(std::move(particles), real.material(real.wallIndex()),
+                   std::make_shared<ConstantRestitution>(kFillRestitution));
+}
 
 int totalCount(const Scenario& s) {
   int n = 0;
@@ -82,6 +103,12 @@ void append(BedState& to, const BedState& from) {
     to.add(from.radius[i], from.density[i], from.material[i], from.x[i], from.v[i], from.w[i]);
 }
 
+std::string seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g s", t);
+  return buf;
+}
+
 // Height of the topmost sphere surface above the region's floor.
 double bedTop(const BedState& bed, const FillRegion& region) {
   double top = 0.0;
@@ -142,7 +169,8 @@ std::vector<Vec3> looseSites(const FillRegion& region, double r, int count, unsi
 // axis) to a random packing, are tapped, and, where the region has a lid, pressed in by it. Returns nothing
 // if the bed ends above the lid (the caller then uses ordered layers).
 std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& m, const FillRegion& region,
-                                           const std::vector<int>& group, DemSettings settle, double quietDt,
+                                           const std::vector<int>& group, const PairTable& table,
+                                           DemSettings settle, double quietDt,
                                            std::vector<std::string>& notes) {
   const int n = static_cast<int>(group.size());
   double stack = 0.0;
@@ -165,7 +193,7 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
   SettleResult compact;
   BedState tapped;
   try {
-    compact = settleBed(loose, m.table, raised, settle, 2e-3, 2.0);
+    compact = settleBed(loose, table, raised, settle, 2e-3, 2.0);
   } catch (const NumericalError&) {
     // Frictionless spheres in a single layer on a flat floor never stop sliding: nothing to compact.
     notes.emplace_back(
@@ -176,50 +204,55 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
   // After the pour every impact is slow (tapping, pressing): the step of a fall through one diameter will
   // do, two to three times longer than the pour's.
   settle.dt = std::max(settle.dt, quietDt);
+  // After the tap and while the lid presses, the bed only rearranges quasi-statically: a strong drag (time
+  // constant 5 ms, ten times the pour's) keeps it from ringing, and the packing it reaches is the same kind
+  // (frictionless spheres sliding into the holes beneath them). Its terminal speed under gravity, 5 cm/s, is
+  // still ten times the lid's.
+  DemSettings rest = settle;
+  rest.settlingDrag = kRestDrag;
   // Tap it: vertical shaking at Gamma = 1.5 and 50 Hz for 0.3 s lets the loose random packing find a denser
-  // one (as a real damper is filled: shaken before the lid goes on), then let it come to rest again.
+  // one (as a real damper is filled: shaken before the lid goes on), then let it calm down.
   const Vec3 up = -region.downSign * Vec3::Unit(region.axis);
   const double omega = 2.0 * std::numbers::pi * 50.0;
-  tapped = shakeBed(compact.state, m.table, raised, settle,
+  const double pourTime = compact.simulatedTime;
+  tapped = shakeBed(compact.state, table, raised, settle,
                     SineMotion(up, 1.5 * kStandardGravity / (omega * omega), omega), 0.3);
-  const double tapTime = compact.simulatedTime + 0.3;
+  BedState bed = shakeBed(tapped, table, raised, rest, SineMotion(), kCalmTime);
+  double top = bedTop(bed, region);
+  // Press it: a bed standing up to one radius above the rim is pushed down by the lid, lowered by 1 % of the
+  // radius every 5 ms (5 mm/s; each step's overlap stays far below the stability bound), the frictionless
+  // spheres rearranging under it. The floor stays fixed throughout. Waiting for rest after every step
+  // instead costs twenty times as long (about 0.1 s per step for 550 spheres) for the same packing.
+  int pressSteps = 0;
+  const double rMax = m.maxRadius;
+  const bool press = lid && top > height && top < height + rMax;
+  double level = std::max(top, height);
   try {
-    compact = settleBed(tapped, m.table, raised, settle, 2e-3, 2.0);
+    if (press) {
+      for (double h = top - 0.01 * rMax;; h -= 0.01 * rMax) {
+        level = std::max(h, height);
+        bed = shakeBed(bed, table, region.withLid(region.floor - region.downSign * level), rest, SineMotion(),
+                       kPressStepTime);
+        ++pressSteps;
+        if (level <= height) break;
+      }
+    }
+    compact = settleBed(bed, table, press ? region.withLid(region.floor - region.downSign * height) : raised,
+                        rest, 2e-3, 2.0, kRestCheck);
   } catch (const NumericalError&) {
-    notes.emplace_back("fill: the tapped random packing did not come to rest: ordered layers instead");
+    // A bed that the lid overloads, or that keeps moving under it, is jammed: too full for a random packing.
+    notes.emplace_back(press ? "fill: the lid could not press the random packing below " +
+                                   std::to_string(1e3 * level) + " mm: ordered layers instead"
+                             : std::string("fill: the tapped random packing did not come to rest: ordered "
+                                           "layers instead"));
     return std::nullopt;
   }
-  BedState bed = compact.state;
+  const double pressTime = pressSteps * kPressStepTime;
+  const double restTime = kCalmTime + compact.simulatedTime;
+  bed = compact.state;
   for (auto& v : bed.v) v.setZero();
   for (auto& w : bed.w) w.setZero();
-  double top = bedTop(bed, region);
-  // Press it: a bed standing up to one radius above the rim is pushed down by the lid, lowered in steps of
-  // 1 % of the radius (each step's overlap stays far below the stability bound), the frictionless spheres
-  // rearranging under it and coming to rest after each step. The floor stays fixed throughout.
-  int pressSteps = 0;
-  double pressTime = 0.0;
-  const double rMax = m.maxRadius;
-  if (lid && top > height && top < height + rMax) {
-    for (double h = top - 0.01 * rMax;; h -= 0.01 * rMax) {
-      const double level = std::max(h, height);
-      SettleResult pressed;
-      try {
-        pressed = settleBed(bed, m.table, region.withLid(region.floor - region.downSign * level), settle,
-                            2e-3, 2.0);
-      } catch (const NumericalError&) {
-        // A bed that keeps moving under the lid is jammed against it: too full for a random packing.
-        notes.emplace_back("fill: the lid could not press the random packing below " +
-                           std::to_string(1e3 * level) + " mm: ordered layers instead");
-        return std::nullopt;
-      }
-      pressTime += pressed.simulatedTime;
-      bed = pressed.state;
-      ++pressSteps;
-      if (level <= height) break;
-    }
-    for (auto& v : bed.v) v.setZero();
-    top = bedTop(bed, region);
-  }
+  top = bedTop(bed, region);
   char buf[320];
   // A pressed bed touches the lid: its top stands above it by a contact overlap (far below 0.1 % of r).
   if (top > height + 1e-3 * rMax) {
@@ -232,11 +265,13 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
   }
   std::snprintf(
       buf, sizeof buf,
-      "fill: random, %d spheres from a loose grid compacted frictionless along %c%c (fall, 0.3 s of "
-      "tapping at Gamma 1.5, rest%s; %.3g s) to %.4g mm high (%s %.4g mm)",
-      n, region.downSign < 0 ? '-' : '+', "xyz"[region.axis],
-      lid ? (", " + std::to_string(pressSteps) + " steps of the lid pressing").c_str() : "",
-      tapTime + compact.simulatedTime + pressTime, 1e3 * top, lid ? "lid at" : "cavity", 1e3 * height);
+      "fill: random, %d spheres from a loose grid compacted frictionless (e = 0.8) along %c%c (fall %.2g s, "
+      "0.3 s "
+      "of tapping at Gamma 1.5, rest %.2g s%s) to %.4g mm high (%s %.4g mm)",
+      n, region.downSign < 0 ? '-' : '+', "xyz"[region.axis], pourTime, restTime,
+      lid ? (", " + std::to_string(pressSteps) + " steps of the lid pressing " + seconds(pressTime)).c_str()
+          : "",
+      1e3 * top, lid ? "lid at" : "cavity", 1e3 * height);
   notes.emplace_back(buf);
   return bed;
 }
@@ -269,7 +304,11 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
 
   const int n = totalCount(s);
   const Vec3 gravity = m.settings.gravity; // container frame
-  const Vec3 down = gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1);
+  // Filled along the given direction (as a damper filled lying on a side and then mounted), else along
+  // gravity; the bed settles under the real gravity afterwards either way.
+  const Vec3 down = s.initialState.fillDirection
+                        ? *s.initialState.fillDirection
+                        : (gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1));
   PreparedBed bed;
   bed.capacity = capacity(*m.container, m.maxRadius, down);
   if (n > bed.capacity) {
@@ -284,14 +323,19 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
 
   // The settling step resolves impacts at the speed of a fall through one diameter (ordered layers start
   // touching) or, for the random fill, through the raised region.
-  auto settleSettings = [&](double fallHeight) {
+  // dampingFactor: that of the contacts used, dbar/e (negative: the scenario's largest up to the impact
+  // speed).
+  auto settleSettings = [&](double fallHeight, double dampingFactor) {
     DemSettings d = m.settings;
     const double g = gravity.norm() > 0.0 ? gravity.norm() : kStandardGravity;
     const double vFall = referenceImpactSpeed(0.0, g, fallHeight);
-    d.dt = autoTimeStep(contactCandidates(s, m), vFall, maxDampingFactor(m, 2.0 * vFall), 1e-3).dt;
+    const double a = dampingFactor >= 0.0 ? dampingFactor : maxDampingFactor(m, 2.0 * vFall);
+    d.dt = autoTimeStep(contactCandidates(s, m), vFall, a, 1e-3).dt;
     return d;
   };
-  const DemSettings settle = settleSettings(2.0 * m.maxRadius);
+  const DemSettings settle = settleSettings(2.0 * m.maxRadius, -1.0);
+  const PairTable fillTable = compactionTable(m.table);
+  const double fillFactor = ConstantRestitution(kFillRestitution).gonthierFactor(1.0);
 
   SplitMix groupRng(s.simulation.seed ^ 0x5eedULL);
   const std::vector<int> groups = groupOrder(s, groupRng);
@@ -307,9 +351,9 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
     if (group.empty()) continue;
     std::optional<BedState> part;
     if (s.initialState.fill == FillMethod::Random)
-      part = compactedRandomBed(s, m, region, group,
-                                settleSettings(4.0 * region.walls.bounds().size().maxCoeff()), settle.dt,
-                                bed.description);
+      part = compactedRandomBed(s, m, region, group, fillTable,
+                                settleSettings(4.0 * region.walls.bounds().size().maxCoeff(), fillFactor),
+                                settleSettings(2.0 * m.maxRadius, fillFactor).dt, bed.description);
     append(placed, part ? *part : orderedBed(s, m, region, group, bed.description));
   }
   // Up to 3 s: spheres lying on others in a curved trough can take a while to roll off and come to rest.

@@ -126,6 +126,9 @@ enum class FillMethod {
 struct InitialStateSpec {
   std::string file; // empty: fill and settle; otherwise a particle-state CSV (path resolved by the loader)
   FillMethod fill = FillMethod::Random;
+  // The direction, in the container's axes, the container is filled along (as if it stood on the wall this
+  // points to while being filled); absent: gravity. The bed then settles under the scenario's gravity.
+  std::optional<Vec3> fillDirection;
 };
 
 // What a run records besides the per-point results (key `output`): time series over the measured window and

@@ -879,11 +879,20 @@ private:
   }
 
   InitialStateSpec initialState(const Entry& e) const {
-    requireMap(e, {"file", "fill"});
+    requireMap(e, {"file", "fill", "fill_direction"});
     InitialStateSpec spec;
     const auto fill = find(e, "fill");
     const auto file = find(e, "file");
+    const auto direction = find(e, "fill_direction");
     if (fill && file) fail(e.line, e.key, "give either file or fill, not both");
+    if (direction) {
+      if (file)
+        fail(direction->line, direction->key, "a state read from a file is not filled: drop fill_direction");
+      const Vec3 d = vec3(*direction, "a number", [](double x) { return std::isfinite(x); });
+      if (!(d.norm() > 0.0)) failValue(*direction, "must be a non-zero vector [x, y, z]");
+      spec.fillDirection = d.normalized();
+      if (!fill) return spec;
+    }
     if (fill) {
       spec.fill =
           choice(*fill, {"random", "ordered"}) == "ordered" ? FillMethod::Ordered : FillMethod::Random;
