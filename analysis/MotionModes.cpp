@@ -241,6 +241,7 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   Sums bedAll;
   double bedSpreadSq = 0.0, absSq = 0.0, counter = 0.0;
   double driftPlus = 0.0, driftMinus = 0.0, posPlus = 0.0, posMinus = 0.0, clearanceSum = 0.0;
+  double comPlus = 0.0, comMinus = 0.0; // sums of the bed's centre of mass along d (container frame)
   int nPlus = 0, nMinus = 0;
   double pcSum = 0.0, wcSum = 0.0, forceSum = 0.0;
   int contactSnapshots = 0;
@@ -254,6 +255,7 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
     double h0 = std::numeric_limits<double>::infinity();
     for (const Vec3& x : s.position) h0 = std::min(h0, x.dot(up));
     Sums snap;
+    double wx = 0.0;
     auto& sl = slabs[k];
     for (std::size_t i = 0; i < n; ++i) {
       const double r = bed.radius[i];
@@ -266,6 +268,7 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
       if (idx >= sl.size()) sl.resize(idx + 1);
       sl[idx].add(w, u, h);
       snap.add(w, u, h);
+      wx += w * (s.position[i] - bed.centre).dot(d);
       absSq += w * va.squaredNorm();
       counter += -sign * w * u.dot(d);
     }
@@ -283,10 +286,12 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
       ++nPlus;
       driftPlus += meanAlongD;
       posPlus += position;
+      comPlus += wx / snap.w;
     } else {
       ++nMinus;
       driftMinus += meanAlongD;
       posMinus += position;
+      comMinus += wx / snap.w;
     }
     if (s.contacts) {
       ++contactSnapshots;
@@ -333,6 +338,10 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   // swaps its wall and the sign of its relative drift with the container's direction.
   const double drift = bothCrossings ? 0.5 * (driftPlus / nPlus - driftMinus / nMinus) / V : 0.0;
   const double shuttle = bothCrossings ? 0.5 * (posPlus / nPlus - posMinus / nMinus) : 0.0;
+  // How far the centre of mass swings to the trailing wall between the crossings, half the difference of
+  // the -V and +V means: it survives a bed that spreads over the box, where the extreme spheres close the
+  // clearance.
+  const double swing = bothCrossings ? 0.5 * (comMinus / nMinus - comPlus / nPlus) : 0.0;
   const double clearance = clearanceSum / nSnap;
   const double boxLength = boxLengthAlong(d, bed.halfExtents);
 
@@ -369,6 +378,8 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   m["counterMotion"] = counterMotion;
   m["drift"] = drift;
   m["shuttle"] = shuttle;
+  m["swing"] = swing;
+  m["swingDiameters"] = swing / diameter;
   m["clearance"] = clearance;
   m["clearanceDiameters"] = clearance / diameter;
   m["clearanceRatio"] = clearance / boxLength;

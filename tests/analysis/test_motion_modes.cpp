@@ -244,12 +244,18 @@ TEST(MotionModes, BedRidingOnAlternateWallsIsBouncingBedToo) {
   EXPECT_NEAR(r.metric("shuttle"), -1.0, 1e-12);
   EXPECT_LT(r.metric("relSpeed"), 0.05);
   EXPECT_GT(r.metric("distance.solid-like"), 0.0); // the shuttle keeps the regions apart
+  // The centre of mass lies at the mean site at +V crossings and at its mirror image at -V crossings.
+  double meanX = 0.0;
+  for (const Vec3& x : sites) meanX += x.x() / static_cast<double>(sites.size());
+  EXPECT_NEAR(r.metric("swing"), -meanX, 1e-12);
+  EXPECT_GT(r.metric("swing"), 0.4 * kNineLayerGap);
   // The same bed always at the -x wall does not shuttle: solid-like.
   const auto still =
       makeSnapshots(sites, [](const Vec3&, double, SplitMix& rng) { return gaussVec(rng, 0.01 * kV); });
   const auto s = classifyMotionMode(still, makeBed(sites.size()), kV);
   EXPECT_EQ(s.mode, MotionMode::SolidLike) << describe(s);
   EXPECT_NEAR(s.metric("shuttle"), 0.0, 1e-12);
+  EXPECT_NEAR(s.metric("swing"), 0.0, 1e-12);
 }
 
 TEST(MotionModes, BouncingBedInZeroGravity) {
