@@ -12,8 +12,9 @@
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the e(v) tables of the
 # impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
 # (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
-# Run time here: about 1 h: 40 min to fill the nearly full cube, 26 min for the 108 points, on one thread;
-# both cores roughly halve it. An estimate from single points (scenarios/README.md).
+# Run time here: the fill takes under a minute; the 108 points need 1.15e8 steps in all (dt = t_c/84, set by
+# the damping of the e(v) tables; 4.2e7 of them at 40 Hz), about 1 h on one thread at 60 ns per particle-step,
+# half that on both cores. Estimated from single points, not timed as a whole (scenarios/README.md).
 name: fig07-550-spheres
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 550, radius: 0.0025, material: S235}]
