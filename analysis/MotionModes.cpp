@@ -141,8 +141,9 @@ void validate(std::span<const ModeSnapshot> snapshots, const ModeBed& bed, doubl
     throw InputError("motion modes: the gravity direction must be a unit vector or zero");
   if (!(c.layerThickness > 0.0) || c.minLayerPopulation < 1 || !(c.stillSpeed > 0.0) ||
       !(c.irregularSpread > c.stillSpeed) || !(c.shuttleMax > 0.0) || !(c.shuttleMin > c.shuttleMax) ||
-      !(c.minClearance > 0.0) || !(c.decoupledCounter > c.coupledCounter) ||
-      !(c.coupledSpeed > c.decoupledSpeed) || !(c.decoupledSpeed > 0.0))
+      !(c.minClearance > 0.0) || !(c.bodySpread > 0.0) || !(bed.freeTravel >= 0.0) ||
+      !(c.decoupledCounter > c.coupledCounter) || !(c.coupledSpeed > c.decoupledSpeed) ||
+      !(c.decoupledSpeed > 0.0))
     throw InputError("motion modes: criteria need positive layerThickness, minLayerPopulation, stillSpeed, "
                      "shuttleMax, minClearance and decoupledSpeed, and irregularSpread > "
                      "stillSpeed, shuttleMin > shuttleMax, decoupledCounter > coupledCounter, coupledSpeed > "
@@ -343,6 +344,10 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   // clearance.
   const double swing = bothCrossings ? 0.5 * (comMinus / nMinus - comPlus / nPlus) : 0.0;
   const double clearance = clearanceSum / nSnap;
+  // The swing as a share of the free travel h, capped at 1: a packed bed riding alternately on the trailing
+  // walls carries its centre of mass across h even when it deforms and its extreme spheres touch both walls
+  // (nearly full boxes), where the clearance-based shuttle sees nothing.
+  const double swingRatio = bed.freeTravel > 0.0 ? std::clamp(2.0 * swing / bed.freeTravel, 0.0, 1.0) : 0.0;
   const double boxLength = boxLengthAlong(d, bed.halfExtents);
 
   // Layer-profile metrics.
@@ -380,6 +385,8 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   m["shuttle"] = shuttle;
   m["swing"] = swing;
   m["swingDiameters"] = swing / diameter;
+  m["swingRatio"] = swingRatio;
+  m["freeTravel"] = bed.freeTravel;
   m["clearance"] = clearance;
   m["clearanceDiameters"] = clearance / diameter;
   m["clearanceRatio"] = clearance / boxLength;
@@ -404,8 +411,12 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   const MotionModeCriteria& c = criteria;
   const double speedScale = c.stillSpeed;
   const double shuttleScale = c.shuttleMin - c.shuttleMax;
-  const double absShuttle = std::abs(shuttle);
-  const Condition resting{{"|shuttle|", absShuttle, true, c.shuttleMax, shuttleScale}, std::nullopt};
+  // The bed's alternation between the walls: the shuttle of its extreme spheres, or the swing of its centre
+  // of mass for a bed that moves as a body (an agitated fluid sloshes too, with a larger spread).
+  const double bodyLike = maxSpread < c.bodySpread ? 1.0 : 0.0;
+  const double absShuttle = std::max(std::abs(shuttle), bodyLike * swingRatio);
+  m["alternation"] = absShuttle;
+  const Condition resting{{"alternation", absShuttle, true, c.shuttleMax, shuttleScale}, std::nullopt};
   const Condition coupled{{"counterMotion", counterMotion, true, c.coupledCounter, speedScale},
                           Constraint{"RMS|v_abs|/V", absSpeed, false, c.coupledSpeed, speedScale}};
   auto one = [](const char* label, double value, bool upper, double bound, double scale) {
@@ -416,8 +427,9 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
        {one("counterMotion", counterMotion, false, c.decoupledCounter, speedScale),
         one("RMS|v_abs|/V", absSpeed, true, c.decoupledSpeed, speedScale), resting}},
       {MotionMode::BouncingBed,
-       {one("|shuttle|", absShuttle, false, c.shuttleMin, shuttleScale),
-        one("clearance/diameter", clearance / diameter, false, c.minClearance, c.minClearance)}},
+       {one("alternation", absShuttle, false, c.shuttleMin, shuttleScale),
+        one("free travel/diameter", std::max(clearance, 2.0 * swing) / diameter, false, c.minClearance,
+            c.minClearance)}},
       {MotionMode::SolidLike,
        {one("2nd-fastest layer RMS|v_rel|/V", secondRel, true, c.stillSpeed, speedScale), resting, coupled}},
       {MotionMode::LocalFluidization,

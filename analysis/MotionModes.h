@@ -42,17 +42,21 @@ struct ModeBed {
   std::vector<double> radius;               // per particle [m]; mass is taken as proportional to r^3
   Vec3 excitationDirection = Vec3(1, 0, 0); // d, unit, container axes
   Vec3 gravityDirection = Vec3(0, 0, -1);   // unit, or zero for zero gravity, container axes
+  // h: the free travel of the packed bed along d, kappa L of paper Eq. (21) [m]; 0 if unknown (then only the
+  // clearance at the crossings can show a bouncing bed).
+  double freeTravel = 0.0;
 };
 
 // The thresholds (all speeds in units of the speed amplitude V). Defaults and reasons: docs/motion-modes.md.
 struct MotionModeCriteria {
-  double layerThickness = 1.0;   // slab thickness along the height, in mean particle diameters
-  int minLayerPopulation = 4;    // a slab with fewer particles per snapshot joins the slab below
-  double stillSpeed = 0.1;       // a layer moves with the container if its RMS |v_rel| / V is at most this
-  double irregularSpread = 0.2;  // a layer is fluidized if its irregular spread / V is at least this
-  double shuttleMin = 0.5;       // bouncing bed: |shuttle| at least this
-  double shuttleMax = 0.25;      // every other mode: |shuttle| at most this
-  double minClearance = 0.1;     // bouncing bed: free travel along d at least this many mean diameters
+  double layerThickness = 1.0;  // slab thickness along the height, in mean particle diameters
+  int minLayerPopulation = 4;   // a slab with fewer particles per snapshot joins the slab below
+  double stillSpeed = 0.1;      // a layer moves with the container if its RMS |v_rel| / V is at most this
+  double irregularSpread = 0.2; // a layer is fluidized if its irregular spread / V is at least this
+  double shuttleMin = 0.5;      // bouncing bed: |shuttle| at least this
+  double shuttleMax = 0.25;     // every other mode: |shuttle| at most this
+  double minClearance = 0.1;    // bouncing bed: free travel along d at least this many mean diameters
+  double bodySpread = 0.4; // the centre-of-mass swing counts for a bed whose layers' spread is below this
   double decoupledCounter = 0.7; // decoupled: counterMotion at least this ...
   double decoupledSpeed = 0.5;   // ... and RMS |v_abs| / V at most this
   double coupledCounter = 0.5;   // solid-like and fluidized: counterMotion at most this ...

@@ -1,10 +1,12 @@
 #include "scenarios/PointSimulation.h"
 
 #include "analysis/WindowMetrics.h"
+#include "containers/Capacity.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -114,6 +116,12 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   bed0.radius = sys.particles().radius;
   bed0.excitationDirection = dir;
   bed0.gravityDirection = settings.gravity.norm() > 0.0 ? Vec3(settings.gravity.normalized()) : Vec3::Zero();
+  // The free travel h = kappa L of the design rule (Eq. 21), against which the classifier measures how far
+  // the bed's centre of mass swings between the walls.
+  const Vec3 down = bed0.gravityDirection.norm() > 0.0 ? bed0.gravityDirection : Vec3(0, 0, -1);
+  bed0.freeTravel = std::max(
+      0.0, clearanceEstimate(*m.container, static_cast<int>(bed0.radius.size()), m.maxRadius, down, dir)
+               .clearance);
   r.motionMode = classifyMotionMode(snapshots, bed0, r.speedAmplitude);
   r.modeSnapshots = static_cast<int>(snapshots.size());
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

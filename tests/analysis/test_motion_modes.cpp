@@ -258,6 +258,40 @@ TEST(MotionModes, BedRidingOnAlternateWallsIsBouncingBedToo) {
   EXPECT_NEAR(s.metric("swing"), 0.0, 1e-12);
 }
 
+TEST(MotionModes, DeformedBedRidingOnAlternateWallsIsBouncingBedByItsSwing) {
+  // A nearly full box (paper Fig. 7): the bed rides on the trailing wall at each crossing, but it deforms,
+  // and one sphere of its far layer still touches the other wall, so the crossings show no clearance and
+  // no shuttle. Its centre of mass still swings across the free travel h, which tells the bouncing bed.
+  auto plus = bedOnMinusXWall();
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < plus.size(); ++i)
+    if (plus[i].x() > plus[far].x()) far = i;
+  plus[far].x() = 0.02 - kRadius; // touching the +x wall
+  const auto minus = mirroredX(plus);
+  const auto snaps = makeSnapshots(
+      plus, [](const Vec3&, double, SplitMix& rng) { return gaussVec(rng, 0.01 * kV); }, 20, &minus);
+  double meanX = 0.0;
+  for (const Vec3& x : plus) meanX += x.x() / static_cast<double>(plus.size());
+  ModeBed bed = makeBed(plus.size());
+  const auto unknown = classifyMotionMode(snaps, bed, kV); // without h only the clearance could tell
+  EXPECT_NEAR(unknown.metric("clearance"), 0.0, 1e-12);
+  EXPECT_NEAR(unknown.metric("shuttle"), 0.0, 1e-12);
+  EXPECT_NE(unknown.mode, MotionMode::BouncingBed) << describe(unknown);
+  bed.freeTravel = kNineLayerGap;
+  const auto r = classifyMotionMode(snaps, bed, kV);
+  EXPECT_EQ(r.mode, MotionMode::BouncingBed) << describe(r);
+  EXPECT_NEAR(r.metric("swing"), -meanX, 1e-12);
+  EXPECT_NEAR(r.metric("swingRatio"), std::min(1.0, -2.0 * meanX / kNineLayerGap), 1e-12);
+  EXPECT_GT(r.metric("swingRatio"), 0.9);
+  // A fluid sloshing as much, its layers' spread 0.5 V, is not a body: not a bouncing bed.
+  const auto sloshing = makeSnapshots(
+      plus, [](const Vec3&, double, SplitMix& rng) { return gaussVec(rng, 0.5 / std::sqrt(3.0) * kV); }, 20,
+      &minus);
+  const auto f = classifyMotionMode(sloshing, bed, kV);
+  EXPECT_GT(f.metric("maxLayerSpread"), 0.4);
+  EXPECT_NE(f.mode, MotionMode::BouncingBed) << describe(f);
+}
+
 TEST(MotionModes, BouncingBedInZeroGravity) {
   const auto& sites = bedOnMinusXWall();
   const auto minus = mirroredX(sites);
@@ -436,8 +470,9 @@ TEST(MotionModes, FourSphereMetricsMatchHandComputation) {
   EXPECT_EQ(r.mode, MotionMode::BouncingBed);
   EXPECT_EQ(r.nearest, MotionMode::BouncingBed);
   EXPECT_EQ(r.secondNearest, MotionMode::SolidLike);
-  EXPECT_EQ(r.reason,
-            "bouncing-bed: |shuttle| 1 >= 0.5, clearance/diameter 2 >= 0.1; 2 of 2 layers move, 1 irregular");
+  EXPECT_EQ(
+      r.reason,
+      "bouncing-bed: alternation 1 >= 0.5, free travel/diameter 2 >= 0.1; 2 of 2 layers move, 1 irregular");
 }
 
 TEST(MotionModes, MassWeightingUsesRadiusCubed) {
