@@ -206,7 +206,8 @@ TimeStepChoice chooseTimeStep(const Scenario& s, const ModelSetup& m, const Exci
   const double period = 1.0 / e.frequencyHz;
   if (s.simulation.dt) return snapTimeStep(*s.simulation.dt, period);
   const double vRef = referenceImpactSpeed(e.amplitude * omega, s.gravity.norm(), 2.0 * m.maxRadius);
-  return autoTimeStep(contactCandidates(s, m), vRef, maxDampingFactor(m, 2.0 * vRef), period);
+  return autoTimeStep(contactCandidates(s, m), vRef, maxDampingFactor(m, 2.0 * vRef), period,
+                      s.simulation.stepsPerContact);
 }
 
 } // namespace pdamp

@@ -114,7 +114,8 @@ struct SimulationSpec {
   int discardPeriods = 5;
   int realisations = 1; // independently filled beds (seeds seed, seed + 1, ...) per excitation point
   IntegratorKind integrator = IntegratorKind::Gear5;
-  std::optional<double> dt; // empty: `dt: auto`
+  std::optional<double> dt;     // empty: `dt: auto` or `dt: {steps_per_contact: N}`
+  double stepsPerContact = 0.0; // > 0: dt = t_c / N from the auto rule's contact time (`dt` is then empty)
   unsigned long seed = 1;
 };
 

@@ -866,8 +866,14 @@ private:
     if (auto dt = find(e, "dt")) {
       if (dt->node.IsScalar() && dt->node.Scalar() == "auto") {
         s.dt.reset();
+      } else if (dt->node.IsMap()) {
+        requireMap(*dt, {"steps_per_contact"});
+        s.stepsPerContact =
+            number(require(*dt, "steps_per_contact"), "a number >= 1 (steps per Hertz contact time t_c)",
+                   [](double x) { return x >= 1; });
       } else {
-        s.dt = number(*dt, "'auto' or a number > 0 [s]", [](double x) { return x > 0; });
+        s.dt =
+            number(*dt, "'auto', {steps_per_contact: N} or a number > 0 [s]", [](double x) { return x > 0; });
       }
     }
     if (auto seed = find(e, "seed")) {

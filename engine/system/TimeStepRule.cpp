@@ -27,7 +27,7 @@ int wholeSteps(double dt, double period) {
 } // namespace
 
 TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, double referenceSpeed,
-                            double dampingFactor, double period) {
+                            double dampingFactor, double period, double stepsPerContact) {
   TimeStepChoice c;
   c.referenceSpeed = referenceSpeed;
   c.contactTime = 1e300;
@@ -41,17 +41,18 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
   // 20 steps per contact keep Gear's restitution error near 4e-4 (physics-reference 4.5) at peak omega dt of
   // 0.2, inside its stable range for e >= 0.75. Heavier damping (dbar/e = a) shrinks Gear's stable range
   // roughly as omega dt < 0.175 / a; take twice that margin: 46 a steps per contact.
-  const double perContact = std::max(20.0, 46.0 * dampingFactor);
+  const bool asked = stepsPerContact > 0.0;
+  const double perContact = asked ? stepsPerContact : std::max(20.0, 46.0 * dampingFactor);
   const int n = wholeSteps(c.contactTime / perContact, period);
   c.stepsPerPeriod = n;
   c.dt = period / n;
   c.stepsPerContact = c.contactTime / c.dt;
   char buf[256];
-  std::snprintf(
-      buf, sizeof buf,
-      "dt auto = %.4g s: t_c = %.4g s (%s, Hertz at %.3g m/s = 2V + fall over one diameter) / %.1f, "
-      "snapped to %d steps per period",
-      c.dt, c.contactTime, c.binding.c_str(), referenceSpeed, c.stepsPerContact, n);
+  std::snprintf(buf, sizeof buf,
+                "dt %s = %.4g s: t_c = %.4g s (%s, Hertz at %.3g m/s = 2V + fall over one diameter) / %.1f, "
+                "snapped to %d steps per period",
+                asked ? "steps_per_contact" : "auto", c.dt, c.contactTime, c.binding.c_str(), referenceSpeed,
+                c.stepsPerContact, n);
   c.reason = buf;
   return c;
 }

@@ -28,8 +28,10 @@ struct ContactCandidate {
 
 // referenceSpeed: the largest relative impact speed expected; dampingFactor: the largest dbar/e in use
 // (heavier damping needs more steps per contact for Gear's stability, physics-reference 4.5).
+// stepsPerContact > 0 replaces the rule's max(20, 46 dbar/e) by a fixed t_c / dt (`dt: {steps_per_contact:
+// N}`), so that accuracy studies can step through t_c / N whatever the excitation makes t_c.
 TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, double referenceSpeed,
-                            double dampingFactor, double period);
+                            double dampingFactor, double period, double stepsPerContact = 0.0);
 
 // A user-given dt, snapped to a whole number of steps per period (never larger than asked).
 TimeStepChoice snapTimeStep(double dt, double period);

@@ -344,7 +344,13 @@ TEST(ScenarioLoaderErrors, OutOfRangeValues) {
   expectFileError(edited("direction: [1, 0, 0]", "direction: [0, 0, 0]"), 19, "excitation.direction",
                   "must not be the zero vector");
   expectFileError(edited("dt: auto", "dt: -1"), 23, "simulation.dt",
-                  "must be 'auto' or a number > 0 [s], got '-1'");
+                  "must be 'auto', {steps_per_contact: N} or a number > 0 [s], got '-1'");
+  expectFileError(edited("dt: auto", "dt: {steps_per_contact: 0.5}"), 23, "simulation.dt.steps_per_contact",
+                  "must be a number >= 1 (steps per Hertz contact time t_c), got '0.5'");
+  expectFileError(edited("dt: auto", "dt: {steps: 50}"), 23, "simulation.dt.steps",
+                  "unknown key 'steps'; allowed: steps_per_contact");
+  expectFileError(edited("dt: auto", "dt: {}"), 23, "simulation.dt.steps_per_contact",
+                  "required key 'steps_per_contact' is missing");
   expectFileError(edited("mu: 0.1", "mu: -0.1"), 17, "contact.friction.mu", "must be a number >= 0");
 }
 
@@ -366,7 +372,8 @@ TEST(ScenarioLoaderErrors, ExactlyOneOfGammaAndAmplitude) {
 TEST(ScenarioLoaderErrors, NamedChoicesListWhatIsAllowed) {
   expectFileError(edited("model: sliding", "model: coulomb"), 17, "contact.friction.model",
                   "unknown value 'coulomb'; allowed: none, sliding, sticking");
-  expectFileError(edited("shape: box", "shape: sphere"), 3, "container.shape", "allowed: box, cylinder, mesh");
+  expectFileError(edited("shape: box", "shape: sphere"), 3, "container.shape",
+                  "allowed: box, cylinder, mesh");
   expectFileError(edited("normal: gonthier", "normal: hertz"), 15, "contact.normal", "allowed: gonthier");
   expectFileError(edited("integrator: gear5", "integrator: rk4"), 23, "simulation.integrator",
                   "allowed: gear5, verlet");
@@ -393,7 +400,8 @@ TEST(ScenarioLoaderErrors, EmptyOrMultiDocumentFiles) {
 TEST(ScenarioLoaderErrors, MissingInitialStateFile) {
   expectError(kValid + "initial_state:\n  file: nowhere.csv\n", {}, kFile, 25, "initial_state.file",
               "file 'nowhere.csv' not found");
-  expectFileError(kValid + "initial_state: {}\n", 24, "initial_state", "needs file: STATE.csv or fill: random|ordered");
+  expectFileError(kValid + "initial_state: {}\n", 24, "initial_state",
+                  "needs file: STATE.csv or fill: random|ordered");
 }
 
 TEST(ScenarioLoaderErrors, UnreadableFileNamesThePath) {
