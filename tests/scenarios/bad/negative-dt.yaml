@@ -1,4 +1,4 @@
-# a negative time step | expect: must be 'auto' or a number > 0 [s], got '-1e-6' | line: 11 | key: simulation.dt
+# a negative time step | expect: must be 'auto', {steps_per_contact: N} or a number > 0 [s], got '-1e-6' | line: 11 | key: simulation.dt
 name: bad-negative-dt
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 4, radius: 0.005, material: S235}]
