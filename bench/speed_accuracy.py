@@ -118,13 +118,15 @@ def law_known(pdamp, law, bed, work):
 CHAOS_SETTING = ("gear5", 20)  # where the nudged beds run: chaos hardly depends on the step, so the cheap one
 
 
-def settings(laws, quick):
+def settings(laws, quick, only):
     """Every (window, law, friction, integrator, N, nudged) to run; N = 'auto' for dt: auto."""
     spc = [20, 100] if quick else STEPS_PER_CONTACT
     out = []
     for window in WINDOWS:
         variants = [("gonthier", f) for f in FRICTIONS] + [(law, OTHER_LAWS[law]) for law in laws if law != "gonthier"]
         for law, friction in variants:
+            if only and f"{law}/{friction}" not in only:
+                continue
             for integrator in INTEGRATORS:
                 for n in spc + ["auto"]:
                     out.append((window, law, friction, integrator, n, False))
@@ -174,6 +176,10 @@ def main():
     ap.add_argument("--out-dir", default=os.path.join(HERE, "docs"))
     ap.add_argument("--work", default=os.path.join(HERE, "build", "speed-accuracy"))
     ap.add_argument("--no-plot", action="store_true")
+    ap.add_argument("--variants", default="",
+                    help="only these LAW/FRICTION, comma-separated (e.g. linear/sliding); default all")
+    ap.add_argument("--append", action="store_true",
+                    help="keep the runs file's other variants (same --work, so the same beds) and replace these")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     os.makedirs(a.out_dir, exist_ok=True)
@@ -183,7 +189,8 @@ def main():
     for bed in beds:
         nudged_bed(bed)
     laws = ["gonthier"] + [law for law in OTHER_LAWS if law_known(a.pdamp, law, beds[0], a.work)]
-    jobs = [(point, *s, k + 1, bed) for point in POINTS for s in settings(laws, a.quick)
+    only = {v.strip() for v in a.variants.split(",") if v.strip()}
+    jobs = [(point, *s, k + 1, bed) for point in POINTS for s in settings(laws, a.quick, only)
             for k, bed in enumerate(beds)]
     print(f"speed_accuracy: {len(jobs)} runs, laws {', '.join(laws)}, {a.beds} beds, {a.jobs} at once",
           file=sys.stderr)
@@ -195,6 +202,10 @@ def main():
                 print(f"  {i + 1}/{len(jobs)} runs, {time.monotonic() - start:.0f} s", file=sys.stderr)
 
     runs_csv = os.path.join(a.out_dir, "speed-accuracy-runs.csv")
+    if a.append and os.path.exists(runs_csv):
+        done = {(r["law"], r["friction"]) for r in rows}
+        with open(runs_csv, newline="") as fh:
+            rows = [r for r in csv.DictReader(fh) if (r["law"], r["friction"]) not in done] + rows
     with open(runs_csv, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=FIELDS, restval="")
         w.writeheader()
@@ -205,8 +216,7 @@ def main():
     print(f"speed_accuracy: {len(rows)} runs in {total:.0f} s wall, {cpu:.0f} s CPU; {runs_csv}", file=sys.stderr)
     if not a.no_plot:
         plot = os.path.join(HERE, "tools", "pdamp_plots", "speed_accuracy.py")
-        subprocess.run([sys.executable, plot, runs_csv, "--out-dir", a.out_dir,
-                        "--note", f"{len(rows)} runs, {cpu / 60:.1f} min of CPU"], check=True)
+        subprocess.run([sys.executable, plot, runs_csv, "--out-dir", a.out_dir], check=True)
 
 
 if __name__ == "__main__":

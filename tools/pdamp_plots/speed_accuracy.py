@@ -317,6 +317,10 @@ def main():
     ap.add_argument("--note", default="")
     a = ap.parse_args()
     runs, nudged = load(a.runs)
+    if not a.note:
+        rows = [r for beds in list(runs.values()) + list(nudged.values()) for r in beds.values()]
+        cpu = sum(float(r["cpu_s"]) for r in rows if r["cpu_s"])
+        a.note = f"{len(rows)} runs, {cpu / 60:.1f} min of CPU"
     summary = summarise(runs, nudged)
     diffs = model_differences(runs)
     write_summary(os.path.join(a.out_dir, "speed-accuracy.csv"), summary)
