@@ -31,12 +31,20 @@ double centringShift(double lo, double hi, double r) {
 
 struct Lattice {
   int axis = 2, b = 0, c = 1;
-  double sign = -1.0; // direction of "down" along axis
+  double sign = -1.0;  // direction of "down" along axis
+  bool hollow = false; // square and hollow layers in turn; otherwise square on square
   std::vector<std::vector<Vec3>> layers;
+  int sites() const {
+    int n = 0;
+    for (const auto& layer : layers) n += static_cast<int>(layer.size());
+    return n;
+  }
 };
 
 // The lattice in the box [lo, hi]; `keep` (if set) drops sites where a sphere does not fit the real cavity.
-Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down, const SiteFilter& keep) {
+// allowHollow false stacks square layers directly.
+Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down, const SiteFilter& keep,
+                     bool allowHollow) {
   Lattice L;
   if (down.norm() > 0.0) {
     down.cwiseAbs().maxCoeff(&L.axis);
@@ -54,7 +62,8 @@ Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down,
   const std::vector<double> bC = gridLine(lo[L.c] + 2.0 * r, hi[L.c] - r, r, sC);
   if (aB.empty() || aC.empty()) return L; // narrower than one sphere
   // Hollow layers only where they exist; otherwise square layers stack directly (pitch 2r).
-  const bool hollow = !bB.empty() && !bC.empty();
+  const bool hollow = allowHollow && !bB.empty() && !bC.empty();
+  L.hollow = hollow;
   const double pitch = hollow ? r * std::sqrt(2.0) : 2.0 * r;
   const double height = hi[L.axis] - lo[L.axis];
   for (int k = 0;; ++k) {
@@ -78,6 +87,16 @@ Lattice buildLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down,
   return L;
 }
 
+// The stacking that holds more here. Hollow stacking is the denser in bulk (layers r sqrt(2) apart), but
+// where the height leaves room for one layer more at pitch 2r than at r sqrt(2) (a cuboid two spheres
+// high: 2 square layers of 32 against 32 + 21) square on square holds more. A tie keeps the hollow one.
+Lattice bestLattice(const Vec3& lo, const Vec3& hi, double r, const Vec3& down, const SiteFilter& keep) {
+  Lattice hollow = buildLattice(lo, hi, r, down, keep, true);
+  if (!hollow.hollow) return hollow;
+  Lattice square = buildLattice(lo, hi, r, down, keep, false);
+  return square.sites() > hollow.sites() ? square : hollow;
+}
+
 } // namespace
 
 int latticeCapacity(const Vec3& half, double siteRadius, const Vec3& down) {
@@ -86,10 +105,7 @@ int latticeCapacity(const Vec3& half, double siteRadius, const Vec3& down) {
 
 int latticeCapacity(const Vec3& lo, const Vec3& hi, double siteRadius, const Vec3& down,
                     const SiteFilter& keep) {
-  int n = 0;
-  for (const auto& layer : buildLattice(lo, hi, siteRadius, down, keep).layers)
-    n += static_cast<int>(layer.size());
-  return n;
+  return bestLattice(lo, hi, siteRadius, down, keep).sites();
 }
 
 LatticeFillResult latticeFill(const Vec3& half, double r, int count, const Vec3& down, unsigned long seed) {
@@ -99,10 +115,10 @@ LatticeFillResult latticeFill(const Vec3& half, double r, int count, const Vec3&
 LatticeFillResult latticeFill(const Vec3& lo, const Vec3& hi, double r, int count, const Vec3& down,
                               unsigned long seed, const SiteFilter& keep) {
   const Vec3 half = 0.5 * (hi - lo);
-  const Lattice L = buildLattice(lo, hi, r, down, keep);
+  const Lattice L = bestLattice(lo, hi, r, down, keep);
   LatticeFillResult res;
   res.heightAxis = L.axis;
-  for (const auto& layer : L.layers) res.capacity += static_cast<int>(layer.size());
+  res.capacity = L.sites();
   if (count > res.capacity) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
@@ -127,8 +143,9 @@ LatticeFillResult latticeFill(const Vec3& lo, const Vec3& hi, double r, int coun
     res.sites.insert(res.sites.end(), pool.begin(), pool.begin() + remaining);
   }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "ordered layers along %c%c: %d spheres on %d of %d sites in %d layers",
-                L.sign < 0 ? '-' : '+', "xyz"[L.axis], count, count, res.capacity, res.layers);
+  std::snprintf(buf, sizeof buf, "ordered layers along %c%c: %d spheres on %d of %d sites in %d layers%s",
+                L.sign < 0 ? '-' : '+', "xyz"[L.axis], count, count, res.capacity, res.layers,
+                L.hollow ? "" : " (square on square, which holds more here than square and hollow)");
   res.description = buf;
   return res;
 }

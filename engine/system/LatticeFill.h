@@ -5,7 +5,8 @@
 // stand about 42 mm high), so pdamp places spheres on the sites of a body-centred stacking of square layers:
 // layer A on a square grid of pitch 2r touching the side walls, layer B in the hollows of A (offset by r in
 // both directions), one layer every r sqrt(2). In the paper's 4 cm cube this holds 66 spheres of 5 mm
-// (the paper quotes 65 as the maximum) and 565 of 2.5 mm (paper 573). Full layers are filled from the
+// (the paper quotes 65 as the maximum) and 565 of 2.5 mm (paper 573). Where square layers stacked directly
+// (pitch 2r) hold more, as in a box two spheres high, they are used instead. Full layers are filled from the
 // bottom; the seed chooses which sites of the top, partial layer are used. Polydisperse beds use the sites of
 // the largest radius.
 #include "engine/core/Vec3.h"

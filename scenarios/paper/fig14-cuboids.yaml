@@ -10,15 +10,11 @@
 # along the short edge (a) gives the highest eta*, the medium and long edges (b, c) lower values than the
 # cube, and their optimal strokes do not fit Eq. (18); in the fluidisation modes cuboid II is lowest, III-z
 # highest, III-x not better than the cube.
-# Cuboids II and III do not run yet: pdamp fills a bed in ordered layers, square and hollow in turn, and
-# refuses a bed above that fill's N_max, which is 53 spheres of 5 mm in cuboid II and 55 in cuboid III (62 in
-# cuboid I), while square-on-square stacking holds the paper's 58 in both (64 sites). The run stops with an
-# input error naming the capacity at the first case of cuboid II; cuboid I comes first and its results are
-# kept (tests/scenarios/test_paper_presets.cpp counts the four cases).
+# In all three cuboids pdamp's ordered layers stack square on square, which holds 64 spheres of 5 mm there
+# (square and hollow layers in turn hold 62, 53 and 55), so N_max = 64 and kappa = 0.094 for the paper's 58.
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the velocity-dependent
 # restitution e(v) of the impact FEA for r = 5 mm (assets/cor/).
-# Run time here: about 12 min for cuboid I (6 min per case; II and III stop, see above), on one thread; both
-# cores roughly halve it. An estimate from single points (scenarios/README.md).
+# Run time here: about 6 min per case, 36 min for the six, on one thread; both cores roughly halve it. An estimate from single points (scenarios/README.md).
 name: fig14-cuboids
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 58, radius: 0.005, material: S235}]

@@ -42,11 +42,7 @@ const std::vector<Expected>& expectedStudies() {
       {"paper/fig09-particle-number.yaml", 3, kPaperGrid, 1},
       {"paper/fig10-particle-radius.yaml", 3, kPaperGrid, 1},
       {"paper/fig12-particle-material.yaml", 3, kPaperGrid, 1},
-      // The paper puts 58 spheres of 5 mm into each cuboid; pdamp's ordered layers (square and hollow layers
-      // in turn) hold only 53 in the 2 cm high cuboid II and 55 in the 2 x 4 cm based cuboid III, where
-      // square-on-square stacking holds 64: those four cases stop at the bed until the fill and N_max know
-      // that stacking.
-      {"paper/fig14-cuboids.yaml", 6, kPaperGrid, 1, 4},
+      {"paper/fig14-cuboids.yaml", 6, kPaperGrid, 1},
       {"paper/fig15-horizontal-layers.yaml", 2, kPaperGrid, 1},
       {"paper/fig16-orientation.yaml", 3, kPaperGrid, 1},
       {"paper/fig18-cylinder.yaml", 1, kPaperGrid, 1},

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace pdamp {
 namespace {
@@ -17,6 +18,18 @@ TEST(LatticeFill, CapacityInThePapersCube) {
   // (paper: 573). Both hold the paper's beds of 58 and 550.
   EXPECT_EQ(latticeCapacity(kCubeHalf, 0.005, kDown), 66);
   EXPECT_EQ(latticeCapacity(kCubeHalf, 0.0025, kDown), 565);
+}
+
+TEST(LatticeFill, SquareOnSquareWhereItHoldsMore) {
+  // The paper's cuboids of Fig. 13 (r = 5 mm). 8 x 4 x 2 cm, 2 cm high: square and hollow layers hold
+  // 32 + 21 = 53 (the hollow layer's top at 17 mm), two square layers 64. 2 x 4 x 8 cm: 5 x 8 + 5 x 3 = 55
+  // against 8 layers of 8 = 64. 2 x 8 x 4 cm: 16 + 7 + 16 + 7 + 16 = 62 against 4 x 16 = 64.
+  EXPECT_EQ(latticeCapacity(Vec3(0.02, 0.04, 0.01), 0.005, kDown), 64);
+  EXPECT_EQ(latticeCapacity(Vec3(0.01, 0.02, 0.04), 0.005, kDown), 64);
+  EXPECT_EQ(latticeCapacity(Vec3(0.01, 0.04, 0.02), 0.005, kDown), 64);
+  const auto fill = latticeFill(Vec3(0.02, 0.04, 0.01), 0.005, 58, kDown, 1);
+  EXPECT_NE(fill.description.find("square on square"), std::string::npos) << fill.description;
+  for (const auto& s : fill.sites) EXPECT_NEAR(std::abs(s.z()), 0.005, 1e-12); // two layers, 2r apart
 }
 
 TEST(LatticeFill, SitesDoNotOverlapAndStayInside) {
