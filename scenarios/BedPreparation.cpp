@@ -330,7 +330,9 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
     const double g = gravity.norm() > 0.0 ? gravity.norm() : kStandardGravity;
     const double vFall = referenceImpactSpeed(0.0, g, fallHeight);
     const double a = dampingFactor >= 0.0 ? dampingFactor : maxDampingFactor(m, 2.0 * vFall);
-    d.dt = autoTimeStep(contactCandidates(s, m), vFall, a, 1e-3).dt;
+    d.dt = autoTimeStep(contactCandidates(s, m), vFall, a, 1e-3, 0.0, m.settings.normalLaw,
+                        m.settings.linearReferenceSpeed)
+               .dt;
     return d;
   };
   const DemSettings settle = settleSettings(2.0 * m.maxRadius, -1.0);

@@ -91,6 +91,8 @@ FrictionModel frictionOf(FrictionKind k) {
     return FrictionModel::None;
   case FrictionKind::Sticking:
     return FrictionModel::Sticking;
+  case FrictionKind::History:
+    return FrictionModel::History;
   case FrictionKind::Sliding:
     break;
   }
@@ -99,6 +101,30 @@ FrictionModel frictionOf(FrictionKind k) {
 
 double sphereMass(double r, double rho) {
   return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho;
+}
+
+NormalLaw lawOf(NormalLawKind k) {
+  switch (k) {
+  case NormalLawKind::LiggghtsHertz:
+    return NormalLaw::LiggghtsHertz;
+  case NormalLawKind::Linear:
+    return NormalLaw::Linear;
+  case NormalLawKind::Gonthier:
+    break;
+  }
+  return NormalLaw::Gonthier;
+}
+
+// The largest reference impact speed over the scenario's excitation points: the linear law is fixed once
+// per scenario, so the settled bed and every point of a map see the same stiffness.
+double largestReferenceSpeed(const Scenario& s, double maxRadius) {
+  double v = 0.0;
+  std::vector<ExcitationSpec> points = s.points;
+  if (points.empty()) points.push_back(s.excitation);
+  for (const auto& e : points)
+    v = std::max(v, referenceImpactSpeed(e.amplitude * 2.0 * std::numbers::pi * e.frequencyHz,
+                                         s.gravity.norm(), 2.0 * maxRadius));
+  return v;
 }
 
 } // namespace
@@ -128,9 +154,33 @@ ModelSetup makeModelSetup(const Scenario& s) {
     rMin = std::min(rMin, g.radius);
   }
   m.settings.skin = 0.1 * rMin;
+  m.settings.normalLaw = lawOf(s.contact.normal);
 
-  char buf[256];
-  m.choices.emplace_back("normal law: Gonthier (Hertz + dbar/e damping, dbar solved exactly)");
+  char buf[320];
+  switch (m.settings.normalLaw) {
+  case NormalLaw::Gonthier:
+    m.choices.emplace_back("normal law: Gonthier (Hertz + dbar/e damping, dbar solved exactly)");
+    break;
+  case NormalLaw::LiggghtsHertz:
+    m.choices.emplace_back(
+        "normal law: liggghts-hertz (LIGGGHTS 3.8 model hertz: Hertz + gamma_n = -2 sqrt(5/6) "
+        "beta sqrt(S_n m*) d_dot, no clamp of tensile force), chosen in contact.normal");
+    break;
+  case NormalLaw::Linear: {
+    const bool given = s.contact.referenceSpeed.has_value();
+    m.settings.linearReferenceSpeed =
+        given ? *s.contact.referenceSpeed : largestReferenceSpeed(s, m.maxRadius);
+    std::snprintf(
+        buf, sizeof buf,
+        "normal law: linear spring-dashpot, stiffness matched to the Hertz contact time at %.3g m/s "
+        "(%s), dashpot from e",
+        m.settings.linearReferenceSpeed,
+        given ? "contact.reference_speed_m_s"
+              : "largest 2V + fall over one diameter of the excitation points");
+    m.choices.emplace_back(buf);
+    break;
+  }
+  }
   for (const auto& line : restitutionLines) m.choices.push_back(line);
   switch (m.settings.friction) {
   case FrictionModel::None:
@@ -145,6 +195,14 @@ ModelSetup makeModelSetup(const Scenario& s) {
   case FrictionModel::Sticking:
     std::snprintf(buf, sizeof buf,
                   "friction: sticking (tangential spring, Coulomb cap), mu = %.3g; rotation integrated",
+                  m.settings.mu);
+    m.choices.emplace_back(buf);
+    break;
+  case FrictionModel::History:
+    std::snprintf(buf, sizeof buf,
+                  "friction: LIGGGHTS tangential history model, which comes with liggghts-hertz (spring 8 G* "
+                  "sqrt(R* d), damping gamma_t, Coulomb cap mu |F_N|), mu = %.3g from contact.friction.mu; "
+                  "rotation integrated",
                   m.settings.mu);
     m.choices.emplace_back(buf);
     break;
@@ -207,7 +265,7 @@ TimeStepChoice chooseTimeStep(const Scenario& s, const ModelSetup& m, const Exci
   if (s.simulation.dt) return snapTimeStep(*s.simulation.dt, period);
   const double vRef = referenceImpactSpeed(e.amplitude * omega, s.gravity.norm(), 2.0 * m.maxRadius);
   return autoTimeStep(contactCandidates(s, m), vRef, maxDampingFactor(m, 2.0 * vRef), period,
-                      s.simulation.stepsPerContact);
+                      s.simulation.stepsPerContact, m.settings.normalLaw, m.settings.linearReferenceSpeed);
 }
 
 } // namespace pdamp

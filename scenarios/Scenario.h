@@ -62,8 +62,9 @@ struct ParticleGroupSpec {
   std::string material;
 };
 
-enum class NormalLawKind { Gonthier };
-enum class FrictionKind { None, Sliding, Sticking };
+enum class NormalLawKind { Gonthier, LiggghtsHertz, Linear };
+// History: LIGGGHTS' tangential history model, the friction of (and only of) normal: liggghts-hertz.
+enum class FrictionKind { None, Sliding, Sticking, History };
 enum class IntegratorKind { Gear5, VelocityVerlet };
 
 struct FrictionSpec {
@@ -82,6 +83,9 @@ struct RestitutionSpec {
 
 struct ContactSpec {
   NormalLawKind normal = NormalLawKind::Gonthier;
+  // Linear law: the impact speed at which its contact time equals Hertz's [m/s]; empty: the largest
+  // reference impact speed of the scenario's excitation points (2V + fall over one diameter).
+  std::optional<double> referenceSpeed;
   RestitutionSpec restitution; // every pair not listed in pairRestitution
   // Per material pair, keyed by the two material names in alphabetical order ("AL6060", "S235").
   std::map<std::pair<std::string, std::string>, RestitutionSpec> pairRestitution;

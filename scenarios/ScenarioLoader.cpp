@@ -614,25 +614,58 @@ private:
   }
 
   ContactSpec contact(const Entry& e, const std::map<std::string, Material>& mats) const {
-    requireMap(e, {"normal", "restitution", "friction"});
+    requireMap(e, {"normal", "restitution", "friction", "reference_speed_m_s"});
     ContactSpec c;
+    std::string law = "gonthier";
     if (auto n = find(e, "normal")) {
-      choice(*n, {"gonthier"});
-      c.normal = NormalLawKind::Gonthier;
+      law = choice(*n, {"gonthier", "liggghts-hertz", "linear"});
+      c.normal = law == "liggghts-hertz" ? NormalLawKind::LiggghtsHertz
+                 : law == "linear"       ? NormalLawKind::Linear
+                                         : NormalLawKind::Gonthier;
     }
-    if (auto r = find(e, "restitution")) restitution(*r, mats, c);
+    const bool liggghts = c.normal == NormalLawKind::LiggghtsHertz;
+    if (auto v = find(e, "reference_speed_m_s")) {
+      if (c.normal != NormalLawKind::Linear)
+        failValue(*v, "only the linear normal law has a reference speed (contact.normal is " + law + ")");
+      c.referenceSpeed = number(*v, "a speed > 0 [m/s]", [](double x) { return x > 0; });
+    }
+    if (auto r = find(e, "restitution")) {
+      restitution(*r, mats, c);
+      // Only Gonthier's law reads e per contact; the others fix their dashpot from one e per pair.
+      bool constant = c.restitution.kind == RestitutionSpec::Kind::Constant;
+      for (const auto& [pair, spec] : c.pairRestitution)
+        constant = constant && spec.kind == RestitutionSpec::Kind::Constant;
+      if (!constant && c.normal != NormalLawKind::Gonthier)
+        failValue(*r,
+                  "the " + law +
+                      " normal law takes a constant restitution (a number 0 < e < 1, per pair if needed); "
+                      "an e(v) table or model needs contact.normal: gonthier");
+    }
+    if (liggghts) c.friction.model = FrictionKind::History;
     if (auto f = find(e, "friction")) {
       requireMap(*f, {"model", "mu", "tau"});
       if (auto m = find(*f, "model")) {
-        const std::string model = choice(*m, {"none", "sliding", "sticking"});
+        const std::string model = choice(*m, {"none", "sliding", "sticking", "history"});
+        if (liggghts && model != "history")
+          failValue(*m, "contact.normal liggghts-hertz comes with LIGGGHTS' tangential history model; give "
+                        "model: history or leave it out (got " +
+                            model + ")");
+        if (!liggghts && model == "history")
+          failValue(*m,
+                    "the history model is the tangential model of contact.normal liggghts-hertz (normal is " +
+                        law + ")");
         c.friction.model = model == "none"      ? FrictionKind::None
                            : model == "sliding" ? FrictionKind::Sliding
+                           : model == "history" ? FrictionKind::History
                                                 : FrictionKind::Sticking;
       }
       if (auto mu = find(*f, "mu"))
         c.friction.mu = number(*mu, "a number >= 0", [](double x) { return x >= 0; });
-      if (auto tau = find(*f, "tau"))
+      if (auto tau = find(*f, "tau")) {
+        if (liggghts)
+          failValue(*tau, "tau regularises the sliding law; the liggghts-hertz history model has none");
         c.friction.tau = number(*tau, "a number > 0 [s/m]", [](double x) { return x > 0; });
+      }
     }
     return c;
   }

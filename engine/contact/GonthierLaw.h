@@ -8,7 +8,7 @@
 namespace pdamp {
 
 struct NormalForce {
-  double force;           // >= 0, along the normal that pushes the bodies apart
+  double force;           // along the normal that pushes the bodies apart (Gonthier: >= 0)
   double dissipatedPower; // (F_N - F_el) d_dot >= 0
   double elasticForce;    // k d^(3/2), for the stored energy 2/5 F_el d
 };

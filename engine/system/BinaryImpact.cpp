@@ -21,14 +21,25 @@ BinaryImpactResult simulateBinaryImpact(const BinaryImpactSetup& s) {
 
   BinaryImpactResult res;
   res.hertzContactTime = hertzContactTime(mStar, rStar, eStar, s.speed);
+  const double linearSpeed = s.linearReferenceSpeed.value_or(s.speed);
+  res.lawContactTime = res.hertzContactTime;
+  if (s.law == NormalLaw::Linear) {
+    const PairProperties& pp = table.get(0, wallImpact ? 1 : 0);
+    res.lawContactTime =
+        linearContactTime(normalLawCoefficients(s.law, eStar, pp.gStar, rStar, mStar,
+                                                s.restitution->restitution(s.speed), linearSpeed),
+                          mStar);
+  }
   res.dt = s.dt ? *s.dt
                 : autoTimeStep({{mStar, rStar, eStar, ""}}, s.speed, s.restitution->gonthierFactor(s.speed),
-                               res.hertzContactTime)
+                               res.lawContactTime, 0.0, s.law, linearSpeed)
                       .dt;
 
   // A box much larger than the spheres; only its -x wall matters for a wall impact.
   BoxWalls walls{Vec3::Constant(20.0 * r)};
-  const double gap = 3.0 * s.speed * res.dt; // touch within a few steps
+  // Touch within a few steps, half way through one: a law whose force jumps at touch (a dashpot) then
+  // does not depend on which side of a step boundary rounding puts the first overlap.
+  const double gap = 2.5 * s.speed * res.dt;
   ParticleSet p;
   if (wallImpact) {
     p.add(r, s.sphere.density, 0, Vec3(-walls.half.x() + r + gap, 0, 0), Vec3(-s.speed, 0, 0));
@@ -42,6 +53,9 @@ BinaryImpactResult simulateBinaryImpact(const BinaryImpactSetup& s) {
   settings.dt = res.dt;
   settings.gravity = Vec3::Zero();
   settings.skin = 0.1 * r;
+  settings.normalLaw = s.law;
+  settings.linearReferenceSpeed = linearSpeed;
+  settings.maxOverlapRatio = s.maxOverlapRatio;
   DemSystem sys(std::move(p), table, walls, SineMotion(), settings);
 
   auto overlap = [&]() {
@@ -53,7 +67,7 @@ BinaryImpactResult simulateBinaryImpact(const BinaryImpactSetup& s) {
     return wallImpact ? -v[0].x() : v[0].x() - v[1].x();
   };
 
-  const long maxSteps = static_cast<long>(50.0 * res.hertzContactTime / res.dt) + 1000;
+  const long maxSteps = static_cast<long>(50.0 * res.lawContactTime / res.dt) + 1000;
   double prev = overlap();
   double tIn = -1.0, tOut = -1.0;
   while (sys.stepCount() < maxSteps) {

@@ -21,12 +21,16 @@ struct BinaryImpactSetup {
   double speed = 1.0; // relative normal approach speed [m/s]
   IntegratorChoice integrator = IntegratorChoice::Gear5;
   std::optional<double> dt; // default: the auto rule at this impact speed
+  NormalLaw law = NormalLaw::Gonthier;
+  std::optional<double> linearReferenceSpeed; // linear law: default, the impact speed
+  double maxOverlapRatio = 0.05;              // overlap / R* at which the run stops (DemSettings)
 };
 
 struct BinaryImpactResult {
   double restitution = 0.0;      // -(relative normal speed after) / (before)
   double contactTime = 0.0;      // from first touch to separation, overlap zero crossings interpolated [s]
   double hertzContactTime = 0.0; // elastic Hertz t_c at this speed [s]
+  double lawContactTime = 0.0;   // the law's own: Hertz's, or the linear law's pi/omega_d [s]
   double maxOverlap = 0.0;       // [m]
   double dt = 0.0;
   long steps = 0;

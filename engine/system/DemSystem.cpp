@@ -3,6 +3,7 @@
 #include "engine/collision/Broadphase.h"
 #include "engine/collision/MeshWallQuery.h"
 #include "engine/contact/GonthierLaw.h"
+#include "engine/contact/HistoryFriction.h"
 #include "engine/core/Errors.h"
 #include "engine/integrator/Gear5.h"
 #include "engine/integrator/VelocityVerlet.h"
@@ -17,12 +18,6 @@
 namespace pdamp {
 
 namespace {
-
-// Damping ratio of a linear dashpot with restitution e; used for the tangential spring's damping.
-double dashpotZeta(double e) {
-  const double l = std::log(e);
-  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
-}
 
 // The analytic wall kinds, as analyticWallForces sees them: all overlaps of one particle, and wall normals.
 struct BoxEval {
@@ -49,6 +44,26 @@ std::unique_ptr<Integrator> makeIntegrator(IntegratorChoice c) {
   return std::make_unique<Gear5>();
 }
 
+// The laws other than Gonthier's take one constant e per pair, and the history friction belongs to
+// liggghts-hertz alone (it needs that law's beta); anything else is a set-up error.
+void checkLawCombination(const DemSettings& s, const PairTable& table) {
+  const char* law = normalLawName(s.normalLaw);
+  if (s.normalLaw == NormalLaw::LiggghtsHertz && s.friction != FrictionModel::History &&
+      s.friction != FrictionModel::None)
+    throw InputError("the liggghts-hertz normal law comes with its own tangential model (history); "
+                     "sliding or sticking friction cannot be combined with it");
+  if (s.friction == FrictionModel::History && s.normalLaw != NormalLaw::LiggghtsHertz)
+    throw InputError(
+        std::string("the history friction model belongs to the liggghts-hertz normal law, not ") + law);
+  if (s.normalLaw == NormalLaw::Gonthier) return;
+  for (int a = 0; a <= table.wallIndex(); ++a)
+    for (int b = 0; b <= table.wallIndex(); ++b)
+      if (!table.get(a, b).restitution->isConstant())
+        throw InputError(std::string("the ") + law +
+                         " normal law takes a constant restitution per pair, got " +
+                         table.get(a, b).restitution->describe());
+}
+
 } // namespace
 
 DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls walls, SineMotion motion,
@@ -56,6 +71,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
     : particles_(std::move(particles)), table_(std::move(table)), walls_(std::move(walls)), motion_(motion),
       settings_(settings), rotation_(settings.friction != FrictionModel::None),
       integrator_(makeIntegrator(settings.integrator)), time_(startTime) {
+  checkLawCombination(settings_, table_);
   const std::size_t n = particles_.size();
   double rMin = std::numeric_limits<double>::max(), rMax = 0.0;
   for (double r : particles_.radius) {
@@ -85,7 +101,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
   compartment_.assign(n, 0);
   const Vec3 c0 = motion_.position(time_);
   for (std::size_t i = 0; i < n; ++i) compartment_[i] = walls_.compartmentOf(particles_.x[i] - c0);
-  wallK_.resize(n);
+  wallLaw_.resize(n);
   wallKt_.resize(n);
   wallMt_.resize(n);
   wallMaxDamping_.resize(n);
@@ -94,7 +110,10 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
   for (std::size_t i = 0; i < n; ++i) {
     const PairProperties& pp = table_.get(particles_.material[i], wall);
     const double sr = std::sqrt(particles_.radius[i]); // R* = r_i against a flat wall
-    wallK_[i] = 4.0 / 3.0 * pp.eStar * sr;
+    // R* = r and m* = m: a wall has infinite radius and mass (as LIGGGHTS' mesh walls).
+    wallLaw_[i] = normalLawCoefficients(settings_.normalLaw, pp.eStar, pp.gStar, particles_.radius[i],
+                                        particles_.mass[i], pp.restitution->restitution(1.0),
+                                        settings_.linearReferenceSpeed);
     wallKt_[i] = 8.0 * pp.gStar * sr;
     wallMt_[i] = 2.0 / 7.0 * particles_.mass[i];
     wallMaxDamping_[i] = kDampingStability / settings_.dt * particles_.mass[i];
@@ -135,15 +154,33 @@ void DemSystem::step() {
 }
 
 void DemSystem::computeForcesDispatch(double t) {
+  switch (settings_.normalLaw) {
+  case NormalLaw::Gonthier:
+    dispatchFriction<NormalLaw::Gonthier>(t);
+    break;
+  case NormalLaw::Linear:
+    dispatchFriction<NormalLaw::Linear>(t);
+    break;
+  case NormalLaw::LiggghtsHertz: // checkLawCombination allows only its own history model, or none
+    if (settings_.friction == FrictionModel::None)
+      computeForces<NormalLaw::LiggghtsHertz, FrictionModel::None>(t);
+    else
+      computeForces<NormalLaw::LiggghtsHertz, FrictionModel::History>(t);
+    break;
+  }
+}
+
+template <NormalLaw N> void DemSystem::dispatchFriction(double t) {
   switch (settings_.friction) {
   case FrictionModel::None:
-    computeForces<FrictionModel::None>(t);
+    computeForces<N, FrictionModel::None>(t);
     break;
   case FrictionModel::Sliding:
-    computeForces<FrictionModel::Sliding>(t);
+    computeForces<N, FrictionModel::Sliding>(t);
     break;
   case FrictionModel::Sticking:
-    computeForces<FrictionModel::Sticking>(t);
+  case FrictionModel::History: // refused by checkLawCombination
+    computeForces<N, FrictionModel::Sticking>(t);
     break;
   }
 }
@@ -170,7 +207,8 @@ void DemSystem::refreshPairs() {
     c.rStar = ri * rj / (ri + rj);
     const double mStar = particles_.mass[a] * particles_.mass[b] / (particles_.mass[a] + particles_.mass[b]);
     c.mStar = mStar;
-    c.k = 4.0 / 3.0 * pp.eStar * std::sqrt(c.rStar); // paper Eq. (13)
+    c.law = normalLawCoefficients(settings_.normalLaw, pp.eStar, pp.gStar, c.rStar, mStar,
+                                  pp.restitution->restitution(1.0), settings_.linearReferenceSpeed);
     c.ktCoeff = 8.0 * pp.gStar * std::sqrt(c.rStar);
     c.tangentialMass = 2.0 / 7.0 * mStar;
     c.rSum = ri + rj;
@@ -204,7 +242,7 @@ void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const Pair
 
 template <FrictionModel F> void DemSystem::release(ContactHistory& h, double& frictionPower) const {
   h.touching = false;
-  if constexpr (F == FrictionModel::Sticking) {
+  if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) {
     frictionPower += h.spring.energy / settings_.dt; // a spring that lets go loses what it held
     h.spring = SpringState{};
   }
@@ -214,10 +252,15 @@ template <FrictionModel F> void DemSystem::release(ContactHistory& h, double& fr
 template <FrictionModel F>
 inline Vec3 DemSystem::tangentialForce(ContactHistory& h, const Vec3& nrm, const Vec3& vRel, double fn,
                                        double overlap, double ktCoeff, double tangentialMass,
-                                       double frictionCap, double& frictionPower) const {
+                                       double frictionCap, double historyDamping,
+                                       double& frictionPower) const {
   const Vec3 vt = vRel - vRel.dot(nrm) * nrm;
   if constexpr (F == FrictionModel::Sliding) {
     return slidingFriction(vt, fn, settings_.mu, settings_.tau, frictionCap, frictionPower);
+  } else if constexpr (F == FrictionModel::History) {
+    const double root = std::sqrt(overlap);
+    return historyFriction(h.spring, nrm, vt, fn, settings_.mu, ktCoeff * root,
+                           historyDamping * std::sqrt(root), settings_.dt, frictionPower);
   } else {
     const double kt = ktCoeff * std::sqrt(overlap);
     const double ct = 2.0 * h.zetaT * std::sqrt(tangentialMass * kt);
@@ -225,7 +268,7 @@ inline Vec3 DemSystem::tangentialForce(ContactHistory& h, const Vec3& nrm, const
   }
 }
 
-template <FrictionModel F> void DemSystem::computeForces(double t) {
+template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) {
   ParticleSet& p = particles_;
   const std::size_t n = p.size();
   const double dt = settings_.dt;
@@ -284,12 +327,12 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
     const double overlapRate = -vRel.dot(nrm);
     if (!c.h.touching || overlapRate > c.h.approachSpeed)
       updateApproach<F>(c.h, overlapRate, table_.get(p.material[i], p.material[j]));
-    const NormalForce fn = gonthierForce(c.k, overlap, overlapRate, c.h.damping, c.maxDamping, caps);
+    const NormalForce fn = normalForce<N>(c.law, overlap, overlapRate, c.h.damping, c.maxDamping, caps);
     normalPower += fn.dissipatedPower;
     Vec3 fi = fn.force * nrm;
     if constexpr (F != FrictionModel::None) {
       const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, c.ktCoeff, c.tangentialMass,
-                                         c.frictionCap, frictionPower);
+                                         c.frictionCap, c.law.tangentialDamping, frictionPower);
       fi += ft;
       const Vec3 nxf = nrm.cross(ft); // both torques are -r n x F_t (physics-reference 3.1)
       torque[i] -= radius[i] * nxf;
@@ -306,13 +349,13 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
   sums.caps = caps;
   switch (walls_.kind()) {
   case ContainerWalls::Kind::Box:
-    analyticWallForces<F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, sums);
+    analyticWallForces<N, F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, sums);
     break;
   case ContainerWalls::Kind::Cylinder:
-    analyticWallForces<F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, sums);
+    analyticWallForces<N, F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, sums);
     break;
   case ContainerWalls::Kind::Mesh:
-    meshWallForces<F>(t, sums);
+    meshWallForces<N, F>(t, sums);
     break;
   }
   const double wallPower = sums.bed.dot(motion_.velocity(t));
@@ -324,7 +367,7 @@ template <FrictionModel F> void DemSystem::computeForces(double t) {
   dampingCaps_ += sums.caps;
 }
 
-template <FrictionModel F>
+template <NormalLaw N, FrictionModel F>
 inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3& nrm, double overlap,
                                    const Vec3& vWall, double t, int wall, WallSums& sums) {
   ParticleSet& p = particles_;
@@ -337,12 +380,13 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
   if (!c.touching || overlapRate > c.approachSpeed)
     updateApproach<F>(c, overlapRate, table_.get(p.material[i], table_.wallIndex()));
   const NormalForce fn =
-      gonthierForce(wallK_[i], overlap, overlapRate, c.damping, wallMaxDamping_[i], sums.caps);
+      normalForce<N>(wallLaw_[i], overlap, overlapRate, c.damping, wallMaxDamping_[i], sums.caps);
   sums.normalPower += fn.dissipatedPower;
   Vec3 fi = fn.force * nrm;
   if constexpr (F != FrictionModel::None) {
-    const Vec3 ft = tangentialForce<F>(c, nrm, vRel, fn.force, overlap, wallKt_[i], wallMt_[i],
-                                       wallFrictionCap_[i], sums.frictionPower);
+    const Vec3 ft =
+        tangentialForce<F>(c, nrm, vRel, fn.force, overlap, wallKt_[i], wallMt_[i], wallFrictionCap_[i],
+                           wallLaw_[i].tangentialDamping, sums.frictionPower);
     fi += ft;
     p.torque[i] -= r * nrm.cross(ft);
   }
@@ -353,7 +397,7 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
 // Analytic walls (box compartments, cylinder): all overlaps of a particle without branches, then only the
 // walls touched now or last step, in increasing wall order. Most particles of a bed touch one wall, none
 // more than three, so a short bit loop replaces a data-dependent branch per wall.
-template <FrictionModel F, class Walls>
+template <NormalLaw N, FrictionModel F, class Walls>
 void DemSystem::analyticWallForces(Walls walls, double t, WallSums& sums) {
   constexpr int kWalls = Walls::kWallCount;
   static_assert(kWalls <= ContainerWalls::kMaxAnalyticWalls);
@@ -381,14 +425,14 @@ void DemSystem::analyticWallForces(Walls walls, double t, WallSums& sums) {
         release<F>(c, sums.frictionPower);
         continue;
       }
-      wallContact<F>(i, c, walls.normal(wi), overlaps[wi], vWall, t, wi, sums);
+      wallContact<N, F>(i, c, walls.normal(wi), overlaps[wi], vWall, t, wi, sums);
     } while (todo != 0);
   }
 }
 
 // Mesh walls: each particle's candidate triangles (refreshed after it moved half the skin relative to the
 // container), its contacts one per wall feature, and their histories matched by feature key.
-template <FrictionModel F> void DemSystem::meshWallForces(double t, WallSums& sums) {
+template <NormalLaw N, FrictionModel F> void DemSystem::meshWallForces(double t, WallSums& sums) {
   const Vec3 c0 = motion_.position(t);
   const Vec3 vWall = motion_.velocity(t);
   const TriangleMesh& mesh = walls_.triangles();
@@ -409,7 +453,7 @@ template <FrictionModel F> void DemSystem::meshWallForces(double t, WallSums& su
         release<F>(history[old++].h, sums.frictionPower);
       ContactHistory h;
       if (old < history.size() && history[old].key == mc.key) h = history[old++].h;
-      wallContact<F>(i, h, mc.normal, mc.overlap, vWall, t, mc.triangle, sums);
+      wallContact<N, F>(i, h, mc.normal, mc.overlap, vWall, t, mc.triangle, sums);
       meshNext_.push_back({mc.key, h});
     }
     while (old < history.size()) release<F>(history[old++].h, sums.frictionPower);
@@ -425,12 +469,12 @@ EnergyState DemSystem::energyState() const {
   for (const PairContact& c : pairs_) {
     const std::size_t i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
     const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
-    if (overlap > 0.0) s.stored += 0.4 * c.k * overlap * overlap * std::sqrt(overlap);
+    s.stored += normalStoredEnergy(settings_.normalLaw, c.law.k, overlap);
     s.stored += c.h.spring.energy;
   }
   const Vec3 c0 = motion_.position(time_);
-  auto hertz = [&](std::size_t i, double overlap) {
-    return overlap > 0.0 ? 0.4 * wallK_[i] * overlap * overlap * std::sqrt(overlap) : 0.0;
+  auto elastic = [&](std::size_t i, double overlap) {
+    return normalStoredEnergy(settings_.normalLaw, wallLaw_[i].k, overlap);
   };
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 pos = p.x[i] - c0;
@@ -453,13 +497,13 @@ EnergyState DemSystem::energyState() const {
       std::vector<int> near;
       meshQuery_->query(pos, r, near);
       for (const MeshContact& c : sphereMeshContacts(walls_.triangles(), walls_.topology(), pos, r, near))
-        s.stored += hertz(i, c.overlap);
+        s.stored += elastic(i, c.overlap);
       for (const MeshHistory& h : meshHistory_[i]) s.stored += h.h.spring.energy;
       continue;
     }
     }
     for (int w = 0; w < count; ++w) {
-      s.stored += hertz(i, overlaps[w]);
+      s.stored += elastic(i, overlaps[w]);
       s.stored +=
           wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(w)].spring.energy;
     }

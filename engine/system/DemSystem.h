@@ -3,9 +3,11 @@
 // contact histories and integrator, and advances them one step at a time in a fixed order:
 //   predict -> container pose at t+dt -> broadphase (lazy, skin) -> contact forces (normal + friction)
 //   -> correct -> stability checks.
-// The law combination is chosen once (a template per friction model and wall kind), never per contact.
+// The law combination is chosen once (a template per normal law, friction model and wall kind), never per
+// contact.
 #include "engine/collision/ContainerWalls.h"
 #include "engine/contact/FrictionLaws.h"
+#include "engine/contact/NormalLaws.h"
 #include "engine/integrator/Integrator.h"
 #include "engine/motion/SineMotion.h"
 #include "engine/particles/PairTable.h"
@@ -23,10 +25,14 @@ namespace pdamp {
 class Broadphase;
 class MeshWallQuery;
 
-enum class FrictionModel { None, Sliding, Sticking };
+// History: LIGGGHTS' tangential history model (HistoryFriction.h), only with NormalLaw::LiggghtsHertz.
+enum class FrictionModel { None, Sliding, Sticking, History };
 enum class IntegratorChoice { Gear5, VelocityVerlet };
 
 struct DemSettings {
+  NormalLaw normalLaw = NormalLaw::Gonthier;
+  // Linear law: its contact time equals the Hertz one at this relative impact speed [m/s].
+  double linearReferenceSpeed = 0.0;
   FrictionModel friction = FrictionModel::Sliding;
   double mu = 0.1;
   double tau = 1000.0; // tanh regularisation [s/m]
@@ -93,7 +99,8 @@ private:
   };
   struct PairContact {
     int i = 0, j = 0;
-    double k = 0, ktCoeff = 0, tangentialMass = 0, rStar = 0, mStar = 0;
+    NormalLawCoefficients law; // law.k: the normal stiffness of the run's law
+    double ktCoeff = 0, tangentialMass = 0, rStar = 0, mStar = 0;
     // Per-pair constants of the contact loop, computed once when the pair enters the candidate list (dt is
     // fixed for a DemSystem): r_i + r_j, the Gonthier damping cap kDampingStability m*/dt and the friction
     // cap kFrictionStability m_t/dt. Same expressions as in the loop, so the values are bit-identical.
@@ -107,11 +114,13 @@ private:
     double normalPower = 0, frictionPower = 0;
     long evaluations = 0, caps = 0;
   };
-  template <FrictionModel F> void computeForces(double t);
-  template <FrictionModel F, class Walls> void analyticWallForces(Walls walls, double t, WallSums& sums);
-  template <FrictionModel F> void meshWallForces(double t, WallSums& sums);
+  template <NormalLaw N> void dispatchFriction(double t);
+  template <NormalLaw N, FrictionModel F> void computeForces(double t);
+  template <NormalLaw N, FrictionModel F, class Walls>
+  void analyticWallForces(Walls walls, double t, WallSums& sums);
+  template <NormalLaw N, FrictionModel F> void meshWallForces(double t, WallSums& sums);
   // One particle-wall contact: normal force and friction on particle i (lab frame), history updated.
-  template <FrictionModel F>
+  template <NormalLaw N, FrictionModel F>
   [[gnu::always_inline]] void wallContact(std::size_t i, ContactHistory& c, const Vec3& nrm, double overlap,
                                           const Vec3& vWall, double t, int wall, WallSums& sums);
   template <FrictionModel F>
@@ -122,7 +131,8 @@ private:
   template <FrictionModel F>
   [[gnu::always_inline]] Vec3 tangentialForce(ContactHistory& h, const Vec3& nrm, const Vec3& vRel, double fn,
                                               double overlap, double ktCoeff, double tangentialMass,
-                                              double frictionCap, double& frictionPower) const;
+                                              double frictionCap, double historyDamping,
+                                              double& frictionPower) const;
   void computeForcesDispatch(double t);
   void refreshPairs();
   void checkFinite() const;
@@ -158,7 +168,8 @@ private:
   std::vector<MeshHistory> meshNext_;
   std::vector<MeshContact> meshContacts_;
   Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
-  std::vector<double> wallK_, wallKt_, wallMt_;
+  std::vector<NormalLawCoefficients> wallLaw_;
+  std::vector<double> wallKt_, wallMt_;
   std::vector<double> wallMaxDamping_,
       wallFrictionCap_; // per particle, as PairContact::maxDamping/frictionCap
   double time_;

@@ -9,10 +9,6 @@
 
 namespace pdamp {
 
-double hertzContactTime(double mStar, double rStar, double eStar, double speed) {
-  return 2.868 * std::pow(mStar * mStar / (rStar * eStar * eStar * speed), 0.2);
-}
-
 double referenceImpactSpeed(double speedAmplitude, double gravity, double diameter) {
   return std::max(2.0 * speedAmplitude + std::sqrt(2.0 * std::abs(gravity) * diameter), 1e-3);
 }
@@ -27,12 +23,18 @@ int wholeSteps(double dt, double period) {
 } // namespace
 
 TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, double referenceSpeed,
-                            double dampingFactor, double period, double stepsPerContact) {
+                            double dampingFactor, double period, double stepsPerContact, NormalLaw law,
+                            double linearSpeed) {
   TimeStepChoice c;
   c.referenceSpeed = referenceSpeed;
   c.contactTime = 1e300;
+  const bool linear = law == NormalLaw::Linear;
+  if (linear && !(linearSpeed > 0.0)) throw InputError("the linear normal law needs a reference speed > 0");
+  // The 46 a rule below is Gear's limit for the Gonthier coefficient a = dbar/e; the other laws' dashpots
+  // stay below c dt / m* = 0.13 at 20 steps per contact for e >= 0.3 (performance.md, stability limits).
+  if (law != NormalLaw::Gonthier) dampingFactor = 0.0;
   for (const auto& k : contacts) {
-    const double tc = hertzContactTime(k.mStar, k.rStar, k.eStar, referenceSpeed);
+    const double tc = hertzContactTime(k.mStar, k.rStar, k.eStar, linear ? linearSpeed : referenceSpeed);
     if (tc < c.contactTime) {
       c.contactTime = tc;
       c.binding = k.label;
@@ -47,11 +49,17 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
   c.stepsPerPeriod = n;
   c.dt = period / n;
   c.stepsPerContact = c.contactTime / c.dt;
-  char buf[256];
+  char how[160];
+  if (linear)
+    std::snprintf(how, sizeof how, "linear law: pi/omega_d, equal to Hertz's at its reference speed %.3g m/s",
+                  linearSpeed);
+  else
+    std::snprintf(how, sizeof how, "%s law: Hertz at %.3g m/s = 2V + fall over one diameter",
+                  normalLawName(law), referenceSpeed);
+  char buf[384];
   std::snprintf(buf, sizeof buf,
-                "dt %s = %.4g s: t_c = %.4g s (%s, Hertz at %.3g m/s = 2V + fall over one diameter) / %.1f, "
-                "snapped to %d steps per period",
-                asked ? "steps_per_contact" : "auto", c.dt, c.contactTime, c.binding.c_str(), referenceSpeed,
+                "dt %s = %.4g s: t_c = %.4g s (%s; %s) / %.1f, snapped to %d steps per period",
+                asked ? "steps_per_contact" : "auto", c.dt, c.contactTime, c.binding.c_str(), how,
                 c.stepsPerContact, n);
   c.reason = buf;
   return c;

@@ -1,15 +1,13 @@
 #pragma once
 // `dt: auto`: the step is derived from the Hertz contact time of the stiffest contact at the fastest impact
 // the excitation implies, then snapped so that one excitation period is a whole number of steps.
+#include "engine/contact/NormalLaws.h"
 #include "engine/core/Vec3.h"
 
 #include <string>
 #include <vector>
 
 namespace pdamp {
-
-// Elastic Hertz contact duration t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5) (physics-reference 2).
-double hertzContactTime(double mStar, double rStar, double eStar, double speed);
 
 struct TimeStepChoice {
   double dt = 0.0;          // snapped step [s]
@@ -27,11 +25,14 @@ struct ContactCandidate {
 };
 
 // referenceSpeed: the largest relative impact speed expected; dampingFactor: the largest dbar/e in use
-// (heavier damping needs more steps per contact for Gear's stability, physics-reference 4.5).
+// (heavier Gonthier damping needs more steps per contact for Gear's stability, physics-reference 4.5).
 // stepsPerContact > 0 replaces the rule's max(20, 46 dbar/e) by a fixed t_c / dt (`dt: {steps_per_contact:
 // N}`), so that accuracy studies can step through t_c / N whatever the excitation makes t_c.
+// The contact time is the law's: Hertz at referenceSpeed for gonthier and liggghts-hertz; for linear the
+// analytic pi/omega_d, which the law's stiffness makes equal to Hertz at linearSpeed whatever the impact.
 TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, double referenceSpeed,
-                            double dampingFactor, double period, double stepsPerContact = 0.0);
+                            double dampingFactor, double period, double stepsPerContact = 0.0,
+                            NormalLaw law = NormalLaw::Gonthier, double linearSpeed = 0.0);
 
 // A user-given dt, snapped to a whole number of steps per period (never larger than asked).
 TimeStepChoice snapTimeStep(double dt, double period);

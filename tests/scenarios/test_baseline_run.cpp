@@ -60,6 +60,27 @@ TEST(BaselineRun, EnergyBalanceClosesAndComplexPowerMatchesLedger) {
   EXPECT_EQ(r.modeSnapshots, 2 * 20);
 }
 
+// The other normal laws on the same bed: each closes its own ledger (its stored energy is its own: 2/5 k
+// d^(5/2) for the Hertz laws, 1/2 k d^2 for the linear one) as tightly as Gonthier's does.
+TEST(BaselineRun, EveryNormalLawClosesItsEnergyLedger) {
+  const std::vector<std::vector<std::string>> laws = {
+      {"contact.normal=liggghts-hertz", "contact.friction.model=history"},
+      {"contact.normal=linear"},
+  };
+  for (const auto& law : laws) {
+    std::vector<std::string> o = law;
+    o.push_back("simulation.periods=10");
+    o.push_back("simulation.discard_periods=2");
+    const PointResult r = runBaseline(o).result;
+    ASSERT_GT(r.balance.dissipated(), 0.0) << law[0];
+    EXPECT_LT(std::abs(r.balance.residual()) / r.balance.dissipated(), 0.01) << law[0];
+    EXPECT_GT(r.normalPerCycle, 0.0) << law[0];
+    EXPECT_GT(r.frictionPerCycle, 0.0) << law[0];
+    EXPECT_GT(r.metrics.etaStar, 0.0) << law[0];
+    EXPECT_LT(r.metrics.etaStar, 4.0 / 3.14159265) << law[0];
+  }
+}
+
 TEST(BaselineRun, SameSeedSameNumbers) {
   const auto a = runBaseline({"simulation.periods=4", "simulation.discard_periods=1"});
   const auto b = runBaseline({"simulation.periods=4", "simulation.discard_periods=1"});

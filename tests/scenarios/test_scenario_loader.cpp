@@ -227,6 +227,24 @@ TEST(ScenarioLoader, AllKeysOtherThanDefaultsAreRead) {
   EXPECT_EQ(none.contact.friction.model, FrictionKind::None);
 }
 
+TEST(ScenarioLoader, NormalLawsAndTheirOwnKeys) {
+  // liggghts-hertz brings the history friction model without being asked for it, with the file's mu.
+  const std::string from = "  normal: gonthier\n  restitution: 0.8\n  friction: {model: sliding, mu: 0.1}\n";
+  const Scenario l =
+      load(edited(from, "  normal: liggghts-hertz\n  restitution: 0.7\n  friction: {mu: 0.25}\n"));
+  EXPECT_EQ(l.contact.normal, NormalLawKind::LiggghtsHertz);
+  EXPECT_EQ(l.contact.friction.model, FrictionKind::History);
+  EXPECT_EQ(l.contact.friction.mu, 0.25);
+  EXPECT_EQ(l.contact.restitution.value, 0.7);
+  const Scenario lin = load(edited(
+      from,
+      "  normal: linear\n  restitution: 0.8\n  reference_speed_m_s: 0.75\n  friction: {model: sliding}\n"));
+  EXPECT_EQ(lin.contact.normal, NormalLawKind::Linear);
+  ASSERT_TRUE(lin.contact.referenceSpeed.has_value());
+  EXPECT_EQ(*lin.contact.referenceSpeed, 0.75);
+  EXPECT_EQ(lin.contact.friction.model, FrictionKind::Sliding);
+}
+
 TEST(ScenarioLoader, InitialStateResolvesAgainstTheScenarioDirectory) {
   TempDir dir;
   dir.write("state.csv", "id,x,y,z\n");
@@ -317,7 +335,7 @@ TEST(ScenarioLoaderErrors, WrongTypeIsNeverCoerced) {
   expectFileError(
       edited("contact:\n  normal: gonthier\n  restitution: 0.8\n  friction: {model: sliding, mu: 0.1}\n",
              "contact: 3\n"),
-      14, "contact", "must be a map with keys normal, restitution, friction, got '3'");
+      14, "contact", "must be a map with keys normal, restitution, friction, reference_speed_m_s, got '3'");
   expectFileError(edited("  restitution: 0.8\n", "  restitution: .nan\n"), 16, "contact.restitution",
                   "must be a number in (0, 1)");
 }

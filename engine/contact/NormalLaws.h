@@ -1,0 +1,75 @@
+#pragma once
+// The normal contact laws a run can choose (`contact.normal`), their per-pair constants and their forces.
+// The law is a template parameter of the contact loops (DemSystem), so none of this is decided per contact.
+//
+//   gonthier        Hertz + Gonthier hysteresis damping, paper Eq. (12)-(14) (GonthierLaw.h).
+//   liggghts-hertz  LIGGGHTS 3.8 `model hertz`: F = k d^(3/2) + gamma_n d_dot,
+//                   gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), S_n = 2 E* sqrt(R* d),
+//                   beta = ln e / sqrt(ln^2 e + pi^2); no clamp of a tensile force (LIGGGHTS' limitForce is
+//                   off by default). Its tangential model is HistoryFriction.h.
+//   linear          F = k d + c d_dot, k and c chosen so that the contact time pi/omega_d equals the Hertz
+//                   contact time at a reference speed and the restitution of the damped oscillator,
+//                   exp(-zeta pi / sqrt(1 - zeta^2)), equals e. No clamp either: that analytic e holds only
+//                   when the contact ends at zero overlap.
+#include "engine/contact/GonthierLaw.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace pdamp {
+
+enum class NormalLaw { Gonthier, LiggghtsHertz, Linear };
+
+const char* normalLawName(NormalLaw law); // the scenario key's value: "gonthier", "liggghts-hertz", "linear"
+
+// Elastic Hertz contact duration t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5) (physics-reference 2).
+double hertzContactTime(double mStar, double rStar, double eStar, double speed);
+
+// Damping ratio of a linear oscillator whose restitution is e: zeta = -ln e / sqrt(pi^2 + ln^2 e).
+inline double dashpotZeta(double e) {
+  const double l = std::log(e);
+  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+}
+
+// What one pair (or particle-wall contact) needs of its law, fixed while the pair exists.
+struct NormalLawCoefficients {
+  double k = 0.0;                 // gonthier, liggghts-hertz: 4/3 E* sqrt(R*) [N/m^1.5]; linear: spring [N/m]
+  double damping = 0.0;           // liggghts-hertz: gamma_n = damping d^(1/4); linear: dashpot [N s/m]
+  double tangentialDamping = 0.0; // liggghts-hertz: gamma_t = tangentialDamping d^(1/4) (history model)
+};
+
+// e: the pair's constant restitution (unused by gonthier, which reads its RestitutionModel per contact);
+// linearSpeed: the speed at which the linear law's contact time equals Hertz's.
+NormalLawCoefficients normalLawCoefficients(NormalLaw law, double eStar, double gStar, double rStar,
+                                            double mStar, double e, double linearSpeed);
+
+// Contact time of the linear law, pi / omega_d with omega_d = sqrt(k/m* - (c/2m*)^2).
+double linearContactTime(const NormalLawCoefficients& c, double mStar);
+
+// One evaluation of law N. damping/maxDamping/caps are Gonthier's per-contact coefficient and its cap.
+template <NormalLaw N>
+[[gnu::always_inline]] inline NormalForce normalForce(const NormalLawCoefficients& c, double overlap,
+                                                      double overlapRate, double gonthierDamping,
+                                                      double maxDamping, long& caps) {
+  if constexpr (N == NormalLaw::Gonthier) {
+    return gonthierForce(c.k, overlap, overlapRate, gonthierDamping, maxDamping, caps);
+  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
+    const double root = std::sqrt(overlap);
+    const double elastic = c.k * overlap * root;
+    const double viscous = c.damping * std::sqrt(root) * overlapRate;
+    return {elastic + viscous, viscous * overlapRate, elastic};
+  } else {
+    const double elastic = c.k * overlap;
+    const double viscous = c.damping * overlapRate;
+    return {elastic + viscous, viscous * overlapRate, elastic};
+  }
+}
+
+// Elastic energy stored at this overlap: 2/5 k d^(5/2) for the Hertz laws, 1/2 k d^2 for the linear one.
+inline double normalStoredEnergy(NormalLaw law, double k, double overlap) {
+  if (overlap <= 0.0) return 0.0;
+  if (law == NormalLaw::Linear) return 0.5 * k * overlap * overlap;
+  return 0.4 * k * overlap * overlap * std::sqrt(overlap);
+}
+
+} // namespace pdamp

@@ -1,0 +1,105 @@
+// The tangential history model that comes with liggghts-hertz: the law on prescribed motions (spring force
+// k_t u below the Coulomb limit, the limit mu |F_N| above it, hysteresis on reversal, projection of the
+// history when the normal turns), and a sphere sliding on a wall through the full DemSystem.
+#include "engine/contact/HistoryFriction.h"
+#include "tests/system/SceneHelpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace pdamp {
+namespace {
+
+constexpr double kKt = 2.0e5;    // N/m, a tangential stiffness of the order of a 5 mm steel contact
+constexpr double kGammaT = 0.05; // N s/m
+constexpr double kFn = 1.0;      // N
+constexpr double kMu = 0.3;
+constexpr double kDt = 1e-7;
+
+TEST(HistoryFriction, SmallOscillationBelowTheLimitIsSpringPlusDamper) {
+  // u(t) = A sin(w t) with k_t A = 0.5 mu F_N: never slides, so F_t = -k_t u - gamma_t u' at every step
+  // (the history sums the exact increments of u, so only rounding separates the two).
+  const double a = 0.5 * kMu * kFn / kKt, w = 2.0 * std::numbers::pi * 1000.0;
+  const Vec3 n(0, 0, 1);
+  SpringState s;
+  double power = 0.0, uPrev = 0.0, worst = 0.0;
+  for (int k = 1; k <= 20000; ++k) { // two periods
+    const double u = a * std::sin(w * k * kDt);
+    const Vec3 vt((u - uPrev) / kDt, 0, 0);
+    const Vec3 f = historyFriction(s, n, vt, kFn, kMu, kKt, kGammaT, kDt, power);
+    const double expected = -kKt * u - kGammaT * vt.x();
+    worst = std::max(worst, std::abs(f.x() - expected));
+    EXPECT_EQ(f.y(), 0.0);
+    uPrev = u;
+  }
+  EXPECT_LT(worst, 1e-9 * kMu * kFn);
+  EXPECT_GT(power, 0.0); // the damper dissipates; the spring gives back what it stored
+}
+
+TEST(HistoryFriction, SlidingIsCappedAtMuFnAndTheHistoryUnloadsOnReversal) {
+  const Vec3 n(0, 0, 1);
+  SpringState s;
+  double power = 0.0;
+  const double v = 0.1; // m/s: passes the limit u = mu F_N / k_t = 1.5 um in 15 us = 150 steps
+  for (int k = 0; k < 1000; ++k) historyFriction(s, n, Vec3(v, 0, 0), kFn, kMu, kKt, kGammaT, kDt, power);
+  // Sliding: the spring force alone is capped (no damping added), |F_t| = mu |F_N|.
+  const Vec3 sliding = historyFriction(s, n, Vec3(v, 0, 0), kFn, kMu, kKt, kGammaT, kDt, power);
+  EXPECT_NEAR(sliding.x(), -kMu * kFn, 1e-12);
+  // Reverse by du = 1e-7 m at rest speed (one step at -1 m/s * 1e-7 s): the spring, truncated to the limit,
+  // unloads by k_t du, and the damper acts again because it sticks.
+  const double du = 1e-7, vBack = -du / kDt;
+  const Vec3 back = historyFriction(s, n, Vec3(vBack, 0, 0), kFn, kMu, kKt, kGammaT, kDt, power);
+  EXPECT_NEAR(back.x(), -(kMu * kFn / kKt - du) * kKt - kGammaT * vBack, 1e-9);
+  // A tensile normal force carries friction too: the limit is mu |F_N|.
+  SpringState t;
+  for (int k = 0; k < 1000; ++k) historyFriction(t, n, Vec3(v, 0, 0), -kFn, kMu, kKt, kGammaT, kDt, power);
+  EXPECT_NEAR(historyFriction(t, n, Vec3(v, 0, 0), -kFn, kMu, kKt, kGammaT, kDt, power).x(), -kMu * kFn,
+              1e-12);
+}
+
+TEST(HistoryFriction, TurningNormalProjectsTheHistoryWithoutRestoringItsLength) {
+  SpringState s;
+  double power = 0.0;
+  const double u = 1e-6;
+  historyFriction(s, Vec3(0, 0, 1), Vec3(u / kDt, 0, 0), kFn, 10.0, kKt, 0.0, kDt, power);
+  const double theta = 0.3; // normal turned about y
+  const Vec3 n(std::sin(theta), 0, std::cos(theta));
+  const Vec3 f = historyFriction(s, n, Vec3::Zero(), kFn, 10.0, kKt, 0.0, kDt, power);
+  EXPECT_NEAR(f.norm(), kKt * u * std::cos(theta), 1e-12 * kKt * u);
+  EXPECT_NEAR(f.dot(n), 0.0, 1e-15);
+}
+
+// A steel sphere pushed along an aluminium floor: while it slides the wall's tangential force is exactly
+// mu times its normal force; it decelerates at mu g and rolls off at 5/7 of its speed (Coulomb, rigid body).
+TEST(HistoryFriction, SphereSlidingOnAWallReachesMuFn) {
+  const double r = 0.005, g = 9.81, mu = 0.1, v0 = 0.5;
+  const BoxWalls box{Vec3(0.2, 0.05, 0.02)};
+  ParticleSet p;
+  p.add(r, 7800.0, 0, Vec3(-0.15, 0, -box.half.z() + r), Vec3(v0, 0, 0));
+  DemSettings s;
+  s.normalLaw = NormalLaw::LiggghtsHertz;
+  s.friction = FrictionModel::History;
+  s.mu = mu;
+  s.dt = 1e-6;
+  s.gravity = Vec3(0, 0, -g);
+  DemSystem sys(std::move(p), test::steelOnAluminium(0.8), box, SineMotion(), s);
+  sys.run(5000); // the first touch settles under gravity
+  const double t0 = sys.time(), vA = sys.particles().v[0].x();
+  double worst = 0.0;
+  for (int k = 0; k < 50000; ++k) { // well inside the 146 ms slide
+    sys.step();
+    const Vec3 f = sys.bedForce();
+    ASSERT_GT(f.z(), 0.0);
+    worst = std::max(worst, std::abs(std::hypot(f.x(), f.y()) / f.z() - mu));
+  }
+  EXPECT_LT(worst, 1e-9);
+  const double deceleration = (vA - sys.particles().v[0].x()) / (sys.time() - t0);
+  EXPECT_NEAR(deceleration / (mu * g), 1.0, 0.02);
+  sys.run(250000);
+  EXPECT_NEAR(sys.particles().v[0].x() / v0, 5.0 / 7.0, 0.02 * 5.0 / 7.0);
+}
+
+} // namespace
+} // namespace pdamp

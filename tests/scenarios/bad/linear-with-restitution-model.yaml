@@ -1,0 +1,12 @@
+# the linear law with a speed-dependent restitution model | expect: takes a constant restitution | line: 8 | key: contact.restitution
+name: bad-linear-with-restitution-model
+container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
+particles: [{count: 4, radius: 0.005, material: S235}]
+materials:
+  S235:   {density: 7800, youngs_modulus: 208e9,  poisson_ratio: 0.30}
+  AL6060: {density: 2702, youngs_modulus: 67.7e9, poisson_ratio: 0.33}
+contact: {normal: linear, restitution: {model: thornton}, friction: {model: sliding, mu: 0.1}}
+excitation: {direction: [1, 0, 0], frequency_hz: 100, gamma: 10}
+gravity: [0, 0, -9.81]
+simulation: {periods: 2, discard_periods: 1}
+initial_state: {fill: ordered}
