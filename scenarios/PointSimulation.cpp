@@ -2,6 +2,7 @@
 
 #include "analysis/WindowMetrics.h"
 #include "containers/Capacity.h"
+#include "engine/core/Errors.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -16,6 +18,10 @@
 namespace pdamp {
 
 namespace {
+
+// Unaccounted energy, relative to the dissipation, beyond which a point is refused (the baseline closes to
+// 0.02 % at the auto step and to about 1 % at 6 steps per contact).
+constexpr double kLedgerFailure = 0.05;
 
 // The bed in the container frame at an x = 0 crossing (odd half periods: the container moves at -V).
 ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
@@ -105,6 +111,22 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   r.frictionPerCycle = r.balance.frictionDissipation / periods;
   r.containerWorkPerCycle = r.balance.containerWork / periods;
   r.ledgerResidualRatio = std::abs(r.balance.residual()) / std::max(r.balance.dissipated(), 1e-300);
+  // A ledger that does not close means the integration made energy: a time step too large for the contacts
+  // can run to the end without any overlap reaching the 5 % stop, and its eta* would be wrong
+  // (docs/performance.md, "Stability limits"). Quiet beds dissipate almost nothing, so the residual must
+  // also be large against the bed's kinetic energy scale 1/2 m_bed V^2 per period.
+  const double scale = 0.5 * m.bedMass * r.speedAmplitude * r.speedAmplitude * periods;
+  if (r.ledgerResidualRatio > kLedgerFailure && std::abs(r.balance.residual()) > kLedgerFailure * scale) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "the energy ledger did not close: container work %.4g J = change of bed energy %.4g J + "
+                  "dissipated %.4g J leaves %.1f %% of the dissipation unaccounted (limit %.0f %%): the "
+                  "integration gained energy, the time step dt = %.3g s is too large for the contacts. Fix: "
+                  "use simulation.dt: auto, or a smaller dt",
+                  r.balance.containerWork, r.balance.deltaEnergy, r.balance.dissipated(),
+                  100.0 * r.ledgerResidualRatio, 100.0 * kLedgerFailure, settings.dt);
+    throw NumericalError(buf);
+  }
   r.steps = sys.stepCount();
   r.contactEvaluations = sys.contactEvaluations();
   r.dampingCaps = sys.dampingCaps();
