@@ -58,6 +58,14 @@ const RestitutionSpec& specFor(const Scenario& s, const std::string& a, const st
   return it == s.contact.pairRestitution.end() ? s.contact.restitution : it->second;
 }
 
+// Gonthier's d-bar means nothing to the other laws, which read only the constant e.
+std::string describeFor(NormalLawKind law, const RestitutionModel& model) {
+  if (law == NormalLawKind::Gonthier || !model.isConstant()) return model.describe();
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "constant e = %g", model.restitution(1.0));
+  return buf;
+}
+
 PairTable buildTable(const Scenario& s, std::vector<Material>& mats, std::map<std::string, int>& index,
                      std::vector<std::string>& described,
                      std::vector<std::shared_ptr<const RestitutionModel>>& models) {
@@ -74,7 +82,7 @@ PairTable buildTable(const Scenario& s, std::vector<Material>& mats, std::map<st
     const auto model = makeRestitution(s, specFor(s, a, b), a, b, isWall);
     table.setRestitution(ia, ib, model);
     described.push_back("restitution " + a + (isWall ? " on wall (" + b + ")" : "-" + b) + ": " +
-                        model->describe());
+                        describeFor(s.contact.normal, *model));
     models.push_back(model);
   };
   for (std::size_t ia = 0; ia < mats.size(); ++ia) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace pdamp {
 namespace {
@@ -99,6 +100,60 @@ TEST(HistoryFriction, SphereSlidingOnAWallReachesMuFn) {
   EXPECT_NEAR(deceleration / (mu * g), 1.0, 0.02);
   sys.run(250000);
   EXPECT_NEAR(sys.particles().v[0].x() / v0, 5.0 / 7.0, 0.02 * 5.0 / 7.0);
+}
+
+// A sphere resting on a floor that oscillates along x, far below the Coulomb limit (2/7 m a = 0.45 mu F_N)
+// and far below the contact's tangential resonance (200 Hz against 7 kHz): it rolls with the floor, and the
+// wall's tangential force is the spring k_t u plus the damper gamma_t u', where u is the contact point's
+// displacement relative to the floor, computed here from the positions and the integrated spin.
+TEST(HistoryFriction, SphereOnAnOscillatingFloorFeelsTheSpringForce) {
+  const double r = 0.005, g = 9.81, mu = 1.0, amplitude = 1e-5, omega = 2.0 * std::numbers::pi * 200.0;
+  const double dt = 1e-6;
+  const BoxWalls box{Vec3(0.02, 0.02, 0.02)};
+  const SineMotion motion(Vec3(1, 0, 0), amplitude, omega);
+  ParticleSet p;
+  p.add(r, 7800.0, 0, Vec3(0, 0, -box.half.z() + r), motion.velocity(0.0));
+  DemSettings s;
+  s.normalLaw = NormalLaw::LiggghtsHertz;
+  s.friction = FrictionModel::History;
+  s.mu = mu;
+  s.dt = dt;
+  s.gravity = Vec3(0, 0, -g);
+  const PairTable table = test::steelOnAluminium(0.8);
+  DemSystem sys(std::move(p), table, box, motion, s);
+  sys.run(20000); // the normal contact settles, the start-up transient of the spring dies out
+  const double m = test::sphereMass(r, 7800.0);
+  const double gStar = table.get(0, 1).gStar;
+  const double l = std::log(0.8), minusBeta = -l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+  auto relative = [&]() { return sys.particles().x[0].x() - motion.position(sys.time()).x(); };
+  // u is known up to the spring's stretch when recording starts; over whole periods of a force with zero
+  // mean it has zero mean, which fixes that constant.
+  const double x0 = relative();
+  double theta = 0.0, wPrev = sys.particles().w[0].y();
+  std::vector<double> u, kt, force;
+  for (int k = 0; k < 10000; ++k) { // two periods
+    sys.step();
+    const double w = sys.particles().w[0].y();
+    theta += 0.5 * (w + wPrev) * dt;
+    wPrev = w;
+    u.push_back(relative() - x0 - r * theta);
+    kt.push_back(8.0 * gStar * std::sqrt(r * sys.wallOverlap(0, 4)));
+    force.push_back(sys.bedForce().x());
+  }
+  double mean = 0.0;
+  for (double x : u) mean += x / static_cast<double>(u.size());
+  double worst = 0.0, peak = 0.0;
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    const double gammaT = 2.0 * std::sqrt(5.0 / 6.0) * minusBeta * std::sqrt(kt[k] * m);
+    const double expected = -kt[k] * (u[k] - mean) - gammaT * (u[k] - u[k - 1]) / dt;
+    worst = std::max(worst, std::abs(force[k] - expected));
+    peak = std::max(peak, std::abs(force[k]));
+  }
+  // Rolling with the floor needs 2/7 m X w^2 = 0.018 N; the spring carries it.
+  EXPECT_NEAR(peak, 2.0 / 7.0 * m * amplitude * omega * omega, 0.05 * peak);
+  // The test's u (trapezoid spin, corrected positions) and the engine's history (v_t dt at the predicted
+  // state) differ by about u' dt / 2 against u, i.e. omega dt / 2 = 6e-4 of the force (measured 6.3e-4).
+  EXPECT_LT(worst, 3e-3 * peak) << worst / peak;
 }
 
 } // namespace
