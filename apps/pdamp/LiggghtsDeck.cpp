@@ -88,11 +88,13 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
     if (nm.empty()) throw InputError(s.sourceFile, 0, "materials", "a particle material has no name");
 
   const double mu = s.contact.friction.model == FrictionKind::None ? 0.0 : s.contact.friction.mu;
-  if (s.contact.normal != NormalLawKind::Gonthier)
+  if (s.contact.normal == NormalLawKind::LiggghtsHertz)
     d.notes.push_back("contact law: both codes run LIGGGHTS's hertz with tangential history");
   else
-    d.notes.push_back("pdamp's normal law is gonthier, LIGGGHTS runs hertz: not the same contact law "
-                      "(set contact.normal: liggghts-hertz for the same law)");
+    d.notes.push_back(std::string("pdamp's normal law is ") +
+                      (s.contact.normal == NormalLawKind::Gonthier ? "gonthier" : "linear") +
+                      ", LIGGGHTS runs hertz with tangential history: not the same contact law (set "
+                      "contact.normal: liggghts-hertz for the same law)");
   if (s.contact.friction.model == FrictionKind::None)
     d.notes.push_back("friction none: coefficientFriction 0 (the tangential spring is capped at zero)");
 

@@ -5,7 +5,8 @@
 // m_eff / m_bed = 2/7 and no dissipation. It rolls if mu N exceeds the friction it needs, (2/7) m a_max, i.e.
 // mu > (2/7) Gamma; here mu = 0.5 at Gamma = 1. The sphere starts at the rolling state (v = (2/7) V,
 // omega = -(5/7) V / r about y), so it does not drift. This checks the deck's motion, time origin, start
-// velocities, force sign and units against physics, end to end. Skipped when LIGGGHTS is not installed.
+// velocities, force sign and units against physics, end to end, and pdamp's liggghts-hertz law from the same
+// state against both. Skipped when LIGGGHTS is not installed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -110,6 +111,19 @@ TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
   // No slip, no loss: eta* = 0 up to what is left of the start's settling onto the floor (measured -9e-5);
   // a slipping sphere would show eta* of order 0.1.
   EXPECT_LT(std::abs(jsonNumber(json, "eta_star")), 2e-3) << json;
+
+  // pdamp with LIGGGHTS's contact law from the same state: the same physics (measured 0.285731 against
+  // LIGGGHTS's 0.285732).
+  const std::string lig = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
+  ASSERT_EQ(shell(kPdamp + " run " + lig + " --json --out " + (dir / "pdamp.h5").string() +
+                  " --set initial_state.file=" + (dir / "state.csv").string() + set + " > " +
+                  (dir / "pdamp.json").string() + " 2> " + (dir / "pdamp.log").string()),
+            0)
+      << slurp(dir / "pdamp.log");
+  const std::string p = slurp(dir / "pdamp.json");
+  EXPECT_NEAR(jsonNumber(p, "m_eff_ratio"), 2.0 / 7.0, 1e-3 * 2.0 / 7.0) << p;
+  EXPECT_LT(std::abs(jsonNumber(p, "eta_star")), 2e-3) << p;
+  EXPECT_NEAR(jsonNumber(p, "m_eff_ratio"), jsonNumber(json, "m_eff_ratio"), 1e-4) << p << json;
 }
 
 } // namespace
