@@ -186,6 +186,27 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   EXPECT_NE(slurp(out / "container.stl").find("facet normal"), std::string::npos);
 }
 
+// The side-by-side scenario of bench/peers/liggghts loads and runs LIGGGHTS's law in pdamp too; the
+// baseline's Gonthier law is flagged as a different law.
+TEST(LiggghtsDeck, SaysWhetherBothCodesRunTheSameLaw) {
+  State().write(dir() / "state.csv");
+  const std::string bench = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
+  const fs::path log = dir() / "law.log";
+  for (const std::string& scenario : {bench, kBaseline}) {
+    ASSERT_EQ(run({"liggghts", scenario, (dir() / "law").string(), "--state", (dir() / "state.csv").string(),
+                   "--set", "particles.0.count=8"},
+                  log),
+              0)
+        << slurp(log);
+    const bool same = scenario == bench;
+    EXPECT_EQ(slurp(log).find("both codes run LIGGGHTS's hertz") != std::string::npos, same) << slurp(log);
+    EXPECT_EQ(slurp(log).find("pdamp's normal law is gonthier") != std::string::npos, !same) << slurp(log);
+    EXPECT_EQ(numbersAfter(slurp(dir() / "law" / "in.liggghts"),
+                           "fix m4 all property/global coefficientFriction peratomtypepair "),
+              (std::vector<double>{2, 0.1, 0.1, 0.1, 0.1}));
+  }
+}
+
 TEST(LiggghtsDeck, RefusesWhatLiggghtsCannotRun) {
   const fs::path log = dir() / "refused.log";
   auto refused = [&](const std::vector<std::string>& extra, const std::string& fragment) {
