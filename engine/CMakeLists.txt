@@ -8,3 +8,8 @@ target_link_libraries(pdamp_engine PUBLIC Eigen3::Eigen pdamp_geometry PRIVATE p
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   set_source_files_properties(fea/ExplicitSolver.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()
+# The threaded step must give the serial step's numbers bit for bit. With FMA contraction the compiler may
+# fuse a contact's force into the serial loop's sum but not into the parallel loop's slot, rounding them
+# differently; so the step loop is compiled without contraction (the contact loop is bound by sqrt,
+# division and tanh, not by the few multiply-adds fused).
+set_source_files_properties(system/DemSystem.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

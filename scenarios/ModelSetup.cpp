@@ -155,6 +155,8 @@ ModelSetup makeModelSetup(const Scenario& s) {
                               ? IntegratorChoice::VelocityVerlet
                               : IntegratorChoice::Gear5;
   m.settings.gravity = m.toContainer(s.gravity);
+  // Bed preparation runs on the threads asked for explicitly; a point resolves `auto` when it starts.
+  m.settings.threads = std::max(1, s.simulation.threads);
   double rMin = 1e300;
   for (const auto& g : s.particles) {
     m.bedMass += g.count * sphereMass(g.radius, s.materials.at(g.material).density);

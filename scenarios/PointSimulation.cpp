@@ -46,6 +46,11 @@ ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
 
 } // namespace
 
+int pointThreads(const Scenario& s, int cores, int concurrentPoints) {
+  if (s.simulation.threads > 0) return s.simulation.threads;
+  return std::max(1, cores / std::max(1, concurrentPoints));
+}
+
 PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState& bed,
                           const ExcitationSpec& e, PointRecorder* recorder) {
   const auto start = std::chrono::steady_clock::now();
@@ -59,6 +64,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
 
   DemSettings settings = m.settings;
   settings.dt = r.timeStep.dt;
+  settings.threads = std::max(1, s.simulation.threads); // `auto` left unresolved by the caller: one
   // Simulated in the container's axes: a rotated container sees the drive (and gravity) rotated.
   const SineMotion motion(m.toContainer(e.direction), e.amplitude, omega);
   // The bed starts co-moving with the container (which passes x = 0 at its top speed at t = 0), so the
@@ -66,6 +72,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   DemSystem sys(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
                 settings);
 
+  r.threads = sys.threads();
   const long perPeriod = r.timeStep.stepsPerPeriod;
   sys.run(perPeriod * s.simulation.discardPeriods);
 

@@ -24,13 +24,20 @@ struct PointResult {
   long steps = 0;
   double wallSeconds = 0;
   long contactEvaluations = 0, dampingCaps = 0, broadphaseRebuilds = 0;
+  int threads = 1;             // of the step loop
   MotionModeResult motionMode; // from the bed at the container's x = 0 crossings of the measured window
   int modeSnapshots = 0;
   std::vector<double> etaStarPerPeriod; // eta* of each measured period alone
   TrendCheck trend;                     // of etaStarPerPeriod: stationary, or run more periods
 };
 
-// `recorder`, when given, records the measured window's time series and snapshots (scenario key `output`).
+// Threads for one point of `s` when `concurrentPoints` points share `cores` cores: simulation.threads if
+// given, else (`auto`) the cores left to each point, at least one. Beds below kParallelMinParticles run on
+// one thread whatever this says (DemSystem).
+int pointThreads(const Scenario& s, int cores, int concurrentPoints);
+
+// simulation.threads must be resolved (>= 1; `auto`, 0, runs one thread). `recorder`, when given, records the
+// measured window's time series and snapshots (scenario key `output`).
 PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState& bed,
                           const ExcitationSpec& e, PointRecorder* recorder = nullptr);
 

@@ -872,7 +872,7 @@ private:
   }
 
   SimulationSpec simulation(const Entry& e) const {
-    requireMap(e, {"periods", "discard_periods", "integrator", "dt", "seed", "realisations"});
+    requireMap(e, {"periods", "discard_periods", "integrator", "dt", "seed", "realisations", "threads"});
     SimulationSpec s;
     if (auto r = find(e, "realisations"))
       s.realisations = integer(*r, "an integer >= 1 (independently filled beds per point)",
@@ -908,6 +908,13 @@ private:
         s.dt =
             number(*dt, "'auto', {steps_per_contact: N} or a number > 0 [s]", [](double x) { return x > 0; });
       }
+    }
+    if (auto t = find(e, "threads")) {
+      if (t->node.IsScalar() && t->node.Scalar() == "auto")
+        s.threads = 0;
+      else
+        s.threads = integer(*t, "'auto' or an integer >= 1 (threads of one point's step loop)",
+                            [](long long x) { return x >= 1 && x <= 1024; });
     }
     if (auto seed = find(e, "seed")) {
       const std::optional<unsigned long> v = parseInteger<unsigned long>(seed->node);

@@ -70,7 +70,8 @@ std::shared_ptr<const PreparedBed> StudyRunner::bed(int caseIndex, int realisati
 }
 
 PointResult StudyRunner::runOne(const StudyItem& item) {
-  const Scenario s = itemScenario(study_, item);
+  Scenario s = itemScenario(study_, item);
+  s.simulation.threads = pointThreads(s, 1, 1); // an MPI rank is one core unless asked
   const std::shared_ptr<const ModelSetup> m = model(item.caseIndex);
   const std::shared_ptr<const PreparedBed> b = bed(item.caseIndex, item.realisation);
   return simulatePoint(s, *m, b->state, s.excitation);
@@ -86,13 +87,17 @@ int StudyRunner::run(const std::vector<char>& done,
   std::atomic<int> ran{0};
   std::mutex reportMutex;
   std::exception_ptr error;
+  // Points running at once share the cores: with simulation.threads `auto` a point takes what is left.
+  const int concurrent = std::max(1, std::min(threads_, static_cast<int>(todo.size())));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto worker = [&] {
     while (!failed && !(options_.stop && options_.stop->load())) {
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const StudyItem& item = *todo[k];
       try {
-        const Scenario s = itemScenario(study_, item);
+        Scenario s = itemScenario(study_, item);
+        s.simulation.threads = pointThreads(s, cores, concurrent);
         const std::shared_ptr<const ModelSetup> m = model(item.caseIndex);
         const std::shared_ptr<const PreparedBed> b = bed(item.caseIndex, item.realisation);
         const PointResult r = simulatePoint(s, *m, b->state, s.excitation);
@@ -108,7 +113,7 @@ int StudyRunner::run(const std::vector<char>& done,
       }
     }
   };
-  const int n = std::max(1, std::min(threads_, static_cast<int>(todo.size())));
+  const int n = concurrent;
   if (n == 1) {
     worker();
   } else {

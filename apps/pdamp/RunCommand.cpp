@@ -20,7 +20,9 @@
 #include "scenarios/Study.h"
 #include "scenarios/StudyRunner.h"
 
+#include <algorithm>
 #include <map>
+#include <thread>
 
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +31,33 @@
 namespace pdamp {
 
 namespace {
+
+int bedSize(const Scenario& s) {
+  int n = 0;
+  for (const auto& g : s.particles) n += g.count;
+  return n;
+}
+
+std::string threadSetting(const Scenario& s) {
+  return s.simulation.threads > 0 ? "simulation.threads: " + std::to_string(s.simulation.threads)
+                                  : std::string("simulation.threads: auto");
+}
+
+// What the step loop of one point runs on, for the summary: `asked` is simulation.threads resolved.
+std::string describeThreads(const Scenario& s, int asked, int used) {
+  char buf[256];
+  if (used > 1)
+    std::snprintf(buf, sizeof buf,
+                  "%d threads (%s); contact forces summed per particle in a fixed order, so the numbers are "
+                  "those of one thread",
+                  used, threadSetting(s).c_str());
+  else if (asked > 1)
+    std::snprintf(buf, sizeof buf, "1 thread (%s): %d particles are below the %d from which threads pay off",
+                  threadSetting(s).c_str(), bedSize(s), kParallelMinParticles);
+  else
+    std::snprintf(buf, sizeof buf, "1 thread (%s)", threadSetting(s).c_str());
+  return buf;
+}
 
 struct RunOptions {
   std::string scenario;
@@ -180,8 +209,13 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
   const bool recording = recorder.recordsSeries() || recorder.recordsSnapshots();
   if (recorder.recordsSnapshots()) writer.writeContainerSurface(toSurface(containerSurfaceMesh(model)));
 
-  const PointResult r = simulatePoint(s, model, bed.state, e, recording ? &recorder : nullptr);
+  // A single point has the machine to itself: `auto` threads are every core (or --threads).
+  Scenario point = s;
+  point.simulation.threads = pointThreads(
+      s, o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), 1);
+  const PointResult r = simulatePoint(point, model, bed.state, e, recording ? &recorder : nullptr);
   std::fprintf(say, "  time step: %s\n", r.timeStep.reason.c_str());
+  std::fprintf(say, "  step loop: %s\n", describeThreads(s, point.simulation.threads, r.threads).c_str());
   std::fprintf(say,
                "results over the last %d periods (container force on the bed, + along the excitation):\n",
                r.measuredPeriods);
@@ -386,6 +420,15 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
   for (const auto& c : runner.model(0)->choices) std::fprintf(say, "  %s\n", c.c_str());
   if (s0.output.series || s0.output.snapshots != SnapshotTiming::None)
     std::fprintf(say, "  note: output.series and output.snapshots are recorded for single-point runs only\n");
+  {
+    // As StudyRunner resolves it: the points running at once share the cores.
+    const int concurrent =
+        std::max(1, std::min(runner.threads(), static_cast<int>(study.items.size()) - already));
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int asked = mpi ? pointThreads(s0, 1, 1) : pointThreads(s0, cores, concurrent);
+    const int used = bedSize(s0) >= kParallelMinParticles ? asked : 1;
+    std::fprintf(say, "  step loop of each point (case 0): %s\n", describeThreads(s0, asked, used).c_str());
+  }
   std::fprintf(say, "  running on %s; results: %s\n",
                mpi ? (std::to_string(mpi->size() - 1) + " MPI worker rank(s), rank 0 writes").c_str()
                    : (std::to_string(runner.threads()) + " thread(s)").c_str(),

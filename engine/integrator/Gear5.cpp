@@ -1,5 +1,8 @@
 #include "engine/integrator/Gear5.h"
 
+#include "engine/core/WorkerPool.h"
+
+#include <algorithm>
 #include <cmath>
 
 namespace pdamp {
@@ -112,20 +115,50 @@ void Gear5::updateScales(const ParticleSet& p) {
   }
 }
 
+namespace {
+// Components per chunk of the threaded updates (a multiple of the vector width).
+constexpr std::size_t kComponentChunk = 8192;
+
+// Runs update(offset, count) over [0, m), in chunks on the pool if there is one.
+template <class Update> void forChunks(WorkerPool* pool, std::size_t m, Update update) {
+  if (!pool || m <= kComponentChunk) {
+    update(std::size_t{0}, m);
+    return;
+  }
+  auto task = [&](int c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * kComponentChunk;
+    update(begin, std::min(kComponentChunk, m - begin));
+  };
+  pool->run(static_cast<int>((m + kComponentChunk - 1) / kComponentChunk), task);
+}
+} // namespace
+
 void Gear5::predict(ParticleSet& p) {
   const std::size_t m = 3 * p.size();
-  predictTranslation(m, 1.0 / dt_, flat(p.x), flat(p.v), flat(y_[1]), flat(y_[2]), flat(y_[3]), flat(y_[4]),
-                     flat(y_[5]));
-  if (rotation_) predictRotation(m, flat(p.w), flat(z_[1]), flat(z_[2]), flat(z_[3]), flat(z_[4]));
+  double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
+  double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
+  double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
+  const double invDt = 1.0 / dt_;
+  const bool rotation = rotation_;
+  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
+    predictTranslation(count, invDt, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o, y5 + o);
+    if (rotation) predictRotation(count, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
+  });
 }
 
 void Gear5::correct(ParticleSet& p) {
   const std::size_t m = 3 * p.size();
-  correctTranslation(m, 1.0 / dt_, accelScale_.data(), flat(p.force), flat(p.x), flat(p.v), flat(y_[1]),
-                     flat(y_[2]), flat(y_[3]), flat(y_[4]), flat(y_[5]));
-  if (rotation_)
-    correctRotation(m, spinScale_.data(), flat(p.torque), flat(p.w), flat(z_[1]), flat(z_[2]), flat(z_[3]),
-                    flat(z_[4]));
+  double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
+  const double *f = flat(p.force), *tq = flat(p.torque);
+  double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
+  double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
+  const double *as = accelScale_.data(), *ss = spinScale_.data();
+  const double invDt = 1.0 / dt_;
+  const bool rotation = rotation_;
+  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
+    correctTranslation(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o, y5 + o);
+    if (rotation) correctRotation(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
+  });
 }
 
 void Gear5::setTimeStep(double dt) {

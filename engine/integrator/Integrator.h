@@ -8,6 +8,8 @@
 
 namespace pdamp {
 
+class WorkerPool;
+
 class Integrator {
 public:
   virtual ~Integrator() = default;
@@ -20,6 +22,12 @@ public:
   virtual void setTimeStep(double dt) = 0;
   virtual double timeStep() const = 0;
   virtual std::string name() const = 0;
+  // Threads for the per-particle updates (null: the calling thread alone). Each component is updated by
+  // the same expression whatever the split, so the results do not depend on it.
+  void setPool(WorkerPool* pool) { pool_ = pool; }
+
+protected:
+  WorkerPool* pool_ = nullptr;
 };
 
 } // namespace pdamp

@@ -5,6 +5,7 @@
 #include "engine/contact/GonthierLaw.h"
 #include "engine/contact/HistoryFriction.h"
 #include "engine/core/Errors.h"
+#include "engine/core/WorkerPool.h"
 #include "engine/integrator/Gear5.h"
 #include "engine/integrator/VelocityVerlet.h"
 
@@ -120,6 +121,11 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
     wallFrictionCap_[i] = kFrictionStability / settings_.dt * wallMt_[i];
   }
 
+  if (settings_.threads > 1 && static_cast<long>(n) >= settings_.parallelMinParticles) {
+    pool_ = std::make_unique<WorkerPool>(settings_.threads);
+    integrator_->setPool(pool_.get());
+  }
+
   // Forces of the initial state seed the integrator's history; they are not part of any energy window.
   const EnergyTotals saved = totals_;
   computeForcesDispatch(time_);
@@ -185,8 +191,8 @@ template <NormalLaw N> void DemSystem::dispatchFriction(double t) {
   }
 }
 
-void DemSystem::refreshPairs() {
-  if (!broadphase_->update(particles_.x) && !pairs_.empty()) return;
+bool DemSystem::refreshPairs() {
+  if (!broadphase_->update(particles_.x) && !pairs_.empty()) return false;
   // Merge the new sorted candidate list with the old one so that contact histories survive a rebuild.
   const auto candidates = broadphase_->pairs();
   std::vector<PairContact> next;
@@ -222,6 +228,7 @@ void DemSystem::refreshPairs() {
     const PairContact& c = pairs_[k];
     hot_[k] = {c.i, c.j, c.rSum * c.rSum, c.h.touching};
   }
+  return true;
 }
 
 // A new contact takes its approach speed now. Paper Eq. (12) leaves open what happens when a contact that
@@ -268,103 +275,239 @@ inline Vec3 DemSystem::tangentialForce(ContactHistory& h, const Vec3& nrm, const
   }
 }
 
-template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) {
+namespace {
+// Fixed chunk sizes of the parallel loops (and of the ledger's partial sums in both loops): they depend on
+// the bed alone, never on the thread count.
+constexpr std::size_t kPairChunk = 4096;
+constexpr std::size_t kParticleChunk = 1024;
+
+std::size_t chunkCount(std::size_t n, std::size_t chunk) {
+  return (n + chunk - 1) / chunk;
+}
+
+template <class Sums> void add(Sums& to, const Sums& part) {
+  to.bed += part.bed;
+  to.normalPower += part.normalPower;
+  to.frictionPower += part.frictionPower;
+  to.evaluations += part.evaluations;
+  to.caps += part.caps;
+}
+} // namespace
+
+int DemSystem::threads() const {
+  return pool_ ? pool_->threads() : 1;
+}
+
+void DemSystem::initForces(std::size_t begin, std::size_t end) {
   ParticleSet& p = particles_;
-  const std::size_t n = p.size();
-  const double dt = settings_.dt;
-  const double overlapLimit = settings_.maxOverlapRatio;
   const Vec3 g = settings_.gravity;
-  // Raw views of the particle arrays: the force and torque stores below cannot then alias the inputs (nor
-  // this->settings_), so the compiler keeps the per-particle loads and loop constants in registers.
+  const bool spin = rotation_;
+  for (std::size_t i = begin; i < end; ++i) {
+    p.force[i] = p.mass[i] * g;
+    if (spin) p.torque[i].setZero();
+  }
+  if (settings_.settlingDrag > 0.0) {
+    const double c = settings_.settlingDrag;
+    for (std::size_t i = begin; i < end; ++i) {
+      p.force[i] -= c * p.mass[i] * p.v[i];
+      if (spin) p.torque[i] -= c * p.inertia[i] * p.w[i];
+    }
+  }
+}
+
+// Particle-particle contacts. n points from j to i; the contact point moves with
+// v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n (physics-reference 3.1).
+template <NormalLaw N, FrictionModel F>
+inline bool DemSystem::pairForce(const Vec3* __restrict x, const Vec3* __restrict v, const Vec3* __restrict w,
+                                 const double* __restrict radius, HotPair* __restrict hot,
+                                 PairContact* __restrict pairs, std::size_t k, double t, WallSums& sums,
+                                 Vec3& fi, Vec3& nxf) {
+  HotPair& hp = hot[k];
+  const std::size_t i = static_cast<std::size_t>(hp.i), j = static_cast<std::size_t>(hp.j);
+  const Vec3 d = x[i] - x[j];
+  const double dist2 = d.squaredNorm();
+  if (dist2 >= hp.rSum2) {
+    if (hp.touching) {
+      hp.touching = false;
+      release<F>(pairs[k].h, sums.frictionPower);
+    }
+    return false;
+  }
+  hp.touching = true;
+  PairContact& c = pairs[k];
+  ++sums.evaluations;
+  const double dist = std::sqrt(dist2);
+  const Vec3 nrm = (1.0 / dist) * d;
+  const double overlap = c.rSum - dist;
+  if (overlap > settings_.maxOverlapRatio * c.rStar) overlapFailure(overlap, c.rStar, c.i, c.j, t);
+  Vec3 vRel = v[i] - v[j];
+  if constexpr (F != FrictionModel::None) vRel -= (radius[i] * w[i] + radius[j] * w[j]).cross(nrm);
+  const double overlapRate = -vRel.dot(nrm);
+  if (!c.h.touching || overlapRate > c.h.approachSpeed)
+    updateApproach<F>(c.h, overlapRate, table_.get(particles_.material[i], particles_.material[j]));
+  const NormalForce fn = normalForce<N>(c.law, overlap, overlapRate, c.h.damping, c.maxDamping, sums.caps);
+  sums.normalPower += fn.dissipatedPower;
+  fi = fn.force * nrm;
+  if constexpr (F != FrictionModel::None) {
+    const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, c.ktCoeff, c.tangentialMass,
+                                       c.frictionCap, c.law.tangentialDamping, sums.frictionPower);
+    fi += ft;
+    nxf = nrm.cross(ft); // both torques are -r n x F_t (physics-reference 3.1)
+  }
+  return true;
+}
+
+template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double t, WallSums& total) {
+  ParticleSet& p = particles_;
   const Vec3* __restrict x = p.x.data();
   const Vec3* __restrict v = p.v.data();
   const Vec3* __restrict w = p.w.data();
   const double* __restrict radius = p.radius.data();
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    force[i] = p.mass[i] * g;
-    if constexpr (F != FrictionModel::None) torque[i].setZero();
-  }
-  if (settings_.settlingDrag > 0.0) {
-    const double c = settings_.settlingDrag;
-    for (std::size_t i = 0; i < n; ++i) {
-      force[i] -= c * p.mass[i] * v[i];
-      if constexpr (F != FrictionModel::None) torque[i] -= c * p.inertia[i] * w[i];
-    }
-  }
-  refreshPairs();
-
-  double normalPower = 0.0, frictionPower = 0.0;
-  long evaluations = 0, caps = 0;
-
-  // Particle-particle contacts. n points from j to i; the contact point moves with
-  // v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n (physics-reference 3.1).
-  const std::size_t pairCount = hot_.size();
   HotPair* __restrict hot = hot_.data();
   PairContact* __restrict pairs = pairs_.data();
-  for (std::size_t k = 0; k < pairCount; ++k) {
-    HotPair& hp = hot[k];
-    const std::size_t i = static_cast<std::size_t>(hp.i), j = static_cast<std::size_t>(hp.j);
-    const Vec3 d = x[i] - x[j];
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= hp.rSum2) {
-      if (hp.touching) {
-        hp.touching = false;
-        release<F>(pairs[k].h, frictionPower);
+  const std::size_t pairCount = hot_.size();
+  for (std::size_t begin = 0; begin < pairCount; begin += kPairChunk) {
+    const std::size_t end = std::min(pairCount, begin + kPairChunk);
+    WallSums sums;
+    for (std::size_t k = begin; k < end; ++k) {
+      Vec3 fi, nxf;
+      if (!pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf)) continue;
+      const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
+      force[i] += fi;
+      force[j] -= fi;
+      if constexpr (F != FrictionModel::None) {
+        torque[i] -= radius[i] * nxf;
+        torque[j] -= radius[j] * nxf;
       }
-      continue;
     }
-    hp.touching = true;
-    PairContact& c = pairs[k];
-    ++evaluations;
-    const double dist = std::sqrt(dist2);
-    const Vec3 nrm = (1.0 / dist) * d;
-    const double overlap = c.rSum - dist;
-    if (overlap > overlapLimit * c.rStar) overlapFailure(overlap, c.rStar, c.i, c.j, t);
-    Vec3 vRel = v[i] - v[j];
-    if constexpr (F != FrictionModel::None) vRel -= (radius[i] * w[i] + radius[j] * w[j]).cross(nrm);
-    const double overlapRate = -vRel.dot(nrm);
-    if (!c.h.touching || overlapRate > c.h.approachSpeed)
-      updateApproach<F>(c.h, overlapRate, table_.get(p.material[i], p.material[j]));
-    const NormalForce fn = normalForce<N>(c.law, overlap, overlapRate, c.h.damping, c.maxDamping, caps);
-    normalPower += fn.dissipatedPower;
-    Vec3 fi = fn.force * nrm;
-    if constexpr (F != FrictionModel::None) {
-      const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, c.ktCoeff, c.tangentialMass,
-                                         c.frictionCap, c.law.tangentialDamping, frictionPower);
-      fi += ft;
-      const Vec3 nxf = nrm.cross(ft); // both torques are -r n x F_t (physics-reference 3.1)
-      torque[i] -= radius[i] * nxf;
-      torque[j] -= radius[j] * nxf;
-    }
-    force[i] += fi;
-    force[j] -= fi;
+    add(total, sums);
   }
+}
 
-  WallSums sums;
-  sums.normalPower = normalPower;
-  sums.frictionPower = frictionPower;
-  sums.evaluations = evaluations;
-  sums.caps = caps;
-  switch (walls_.kind()) {
-  case ContainerWalls::Kind::Box:
-    analyticWallForces<N, F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, sums);
-    break;
-  case ContainerWalls::Kind::Cylinder:
-    analyticWallForces<N, F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, sums);
-    break;
-  case ContainerWalls::Kind::Mesh:
-    meshWallForces<N, F>(t, sums);
-    break;
+template <NormalLaw N, FrictionModel F>
+void DemSystem::analyticWalls(double t, std::size_t begin, std::size_t end, WallSums& sums) {
+  if (walls_.kind() == ContainerWalls::Kind::Box)
+    analyticWallForces<N, F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, begin, end, sums);
+  else
+    analyticWallForces<N, F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, begin, end, sums);
+}
+
+// The per-particle index of the pair list for the parallel sums: pairs are sorted by (i, j), so particle p
+// meets, in pair order, first the pairs (q, p) with q < p, then its own run (p, r).
+void DemSystem::buildPairIndex() {
+  const std::size_t n = particles_.size(), m = hot_.size();
+  slots_.resize(m);
+  firstBegin_.assign(n + 1, 0);
+  secondBegin_.assign(n + 1, 0);
+  for (const HotPair& h : hot_) {
+    ++firstBegin_[static_cast<std::size_t>(h.i) + 1];
+    ++secondBegin_[static_cast<std::size_t>(h.j) + 1];
   }
-  const double wallPower = sums.bed.dot(motion_.velocity(t));
-  bedForce_ = sums.bed;
+  for (std::size_t i = 0; i < n; ++i) {
+    firstBegin_[i + 1] += firstBegin_[i];
+    secondBegin_[i + 1] += secondBegin_[i];
+  }
+  secondPairs_.resize(m);
+  std::vector<int> fill(secondBegin_.begin(), secondBegin_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k)
+    secondPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(hot_[k].j)]++)] = static_cast<int>(k);
+}
+
+template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t, WallSums& total) {
+  ParticleSet& p = particles_;
+  const std::size_t n = p.size(), pairCount = hot_.size();
+  const std::size_t pairChunks = chunkCount(pairCount, kPairChunk);
+  const std::size_t particleChunks = chunkCount(n, kParticleChunk);
+  chunkSums_.assign(pairChunks + particleChunks, WallSums{});
+  const Vec3* __restrict x = p.x.data();
+  const Vec3* __restrict v = p.v.data();
+  const Vec3* __restrict w = p.w.data();
+  const double* __restrict radius = p.radius.data();
+  HotPair* __restrict hot = hot_.data();
+  PairContact* __restrict pairs = pairs_.data();
+  PairForce* __restrict slots = slots_.data();
+
+  // Each pair's force into its own slot.
+  auto pairTask = [&](int c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * kPairChunk;
+    const std::size_t end = std::min(pairCount, begin + kPairChunk);
+    WallSums& sums = chunkSums_[static_cast<std::size_t>(c)];
+    for (std::size_t k = begin; k < end; ++k) {
+      Vec3 fi, nxf;
+      if (pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf)) {
+        slots[k].f = fi;
+        if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
+      }
+    }
+  };
+  pool_->run(static_cast<int>(pairChunks), pairTask);
+
+  // Each particle's sum in pair order, then its analytic walls (the serial loop's order).
+  const int* __restrict firstBegin = firstBegin_.data();
+  const int* __restrict secondBegin = secondBegin_.data();
+  const int* __restrict secondPairs = secondPairs_.data();
+  const bool mesh = walls_.isMesh();
+  auto particleTask = [&](int c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * kParticleChunk;
+    const std::size_t end = std::min(n, begin + kParticleChunk);
+    initForces(begin, end);
+    Vec3* __restrict force = p.force.data();
+    Vec3* __restrict torque = p.torque.data();
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec3 f = force[i], tq = torque[i];
+      for (int s = secondBegin[i]; s < secondBegin[i + 1]; ++s) {
+        const std::size_t k = static_cast<std::size_t>(secondPairs[s]);
+        if (!hot[k].touching) continue;
+        f -= slots[k].f;
+        if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
+      }
+      for (int k = firstBegin[i]; k < firstBegin[i + 1]; ++k) {
+        if (!hot[k].touching) continue;
+        f += slots[k].f;
+        if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
+      }
+      force[i] = f;
+      if constexpr (F != FrictionModel::None) torque[i] = tq;
+    }
+    if (!mesh) analyticWalls<N, F>(t, begin, end, chunkSums_[pairChunks + static_cast<std::size_t>(c)]);
+  };
+  pool_->run(static_cast<int>(particleChunks), particleTask);
+  for (const WallSums& s : chunkSums_) add(total, s);
+}
+
+template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) {
+  const std::size_t n = particles_.size();
+  const bool rebuilt = refreshPairs();
+  WallSums total;
+  if (pool_) {
+    if (rebuilt) buildPairIndex();
+    parallelForces<N, F>(t, total);
+  } else {
+    initForces(0, n);
+    serialPairForces<N, F>(t, total);
+    if (!walls_.isMesh()) {
+      for (std::size_t begin = 0; begin < n; begin += kParticleChunk) {
+        WallSums sums;
+        analyticWalls<N, F>(t, begin, std::min(n, begin + kParticleChunk), sums);
+        add(total, sums);
+      }
+    }
+  }
+  if (walls_.isMesh()) {
+    WallSums sums;
+    meshWallForces<N, F>(t, sums);
+    add(total, sums);
+  }
+  const double dt = settings_.dt;
+  const double wallPower = total.bed.dot(motion_.velocity(t));
+  bedForce_ = total.bed;
   totals_.containerWork += wallPower * dt;
-  totals_.normalDissipation += sums.normalPower * dt;
-  totals_.frictionDissipation += sums.frictionPower * dt;
-  contactEvaluations_ += sums.evaluations;
-  dampingCaps_ += sums.caps;
+  totals_.normalDissipation += total.normalPower * dt;
+  totals_.frictionDissipation += total.frictionPower * dt;
+  contactEvaluations_ += total.evaluations;
+  dampingCaps_ += total.caps;
 }
 
 template <NormalLaw N, FrictionModel F>
@@ -398,16 +541,16 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
 // walls touched now or last step, in increasing wall order. Most particles of a bed touch one wall, none
 // more than three, so a short bit loop replaces a data-dependent branch per wall.
 template <NormalLaw N, FrictionModel F, class Walls>
-void DemSystem::analyticWallForces(Walls walls, double t, WallSums& sums) {
+void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std::size_t end,
+                                   WallSums& sums) {
   constexpr int kWalls = Walls::kWallCount;
   static_assert(kWalls <= ContainerWalls::kMaxAnalyticWalls);
   const Vec3 c0 = motion_.position(t);
   const Vec3 vWall = motion_.velocity(t);
-  const std::size_t n = particles_.size();
   const Vec3* __restrict x = particles_.x.data();
   const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const Vec3 pos = x[i] - c0;
     double overlaps[kWalls];
     walls.eval(i, pos, radius[i], overlaps);

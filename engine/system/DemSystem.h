@@ -24,9 +24,14 @@ namespace pdamp {
 
 class Broadphase;
 class MeshWallQuery;
+class WorkerPool;
 
 // History: LIGGGHTS' tangential history model (HistoryFriction.h), only with NormalLaw::LiggghtsHertz.
 enum class FrictionModel { None, Sliding, Sticking, History };
+
+// Below this many particles a step is too short to share: waking the threads costs more than they save
+// (bench/bench_scaling).
+inline constexpr int kParallelMinParticles = 4000;
 enum class IntegratorChoice { Gear5, VelocityVerlet };
 
 struct DemSettings {
@@ -45,6 +50,10 @@ struct DemSettings {
   // curved trough loses nothing to contact damping and would rock for ever). Not in the energy ledger; zero
   // in every measured run.
   double settlingDrag = 0.0;
+  // Threads of the force and integration loops, the calling one included. Used only for beds of at least
+  // parallelMinParticles particles; the results are bit-identical whatever the count.
+  int threads = 1;
+  int parallelMinParticles = kParallelMinParticles;
 };
 
 class DemSystem {
@@ -71,6 +80,8 @@ public:
   const SineMotion& motion() const { return motion_; }
   const ContainerWalls& walls() const { return walls_; }
   bool rotationIntegrated() const { return rotation_; }
+  // Threads the step loop actually uses (1 below DemSettings::parallelMinParticles).
+  int threads() const;
 
   // Force the walls exerted on the particles at the last force evaluation (lab frame) [N].
   const Vec3& bedForce() const { return bedForce_; }
@@ -114,10 +125,20 @@ private:
     double normalPower = 0, frictionPower = 0;
     long evaluations = 0, caps = 0;
   };
+  // One output slot of the parallel pair loop: the force on i and n x F_t of a touching pair.
+  struct PairForce {
+    Vec3 f, nxf;
+  };
   template <NormalLaw N> void dispatchFriction(double t);
   template <NormalLaw N, FrictionModel F> void computeForces(double t);
+  template <NormalLaw N, FrictionModel F> void serialPairForces(double t, WallSums& total);
+  template <NormalLaw N, FrictionModel F> void parallelForces(double t, WallSums& total);
+  void initForces(std::size_t begin, std::size_t end);
+  void buildPairIndex();
   template <NormalLaw N, FrictionModel F, class Walls>
-  void analyticWallForces(Walls walls, double t, WallSums& sums);
+  void analyticWallForces(Walls walls, double t, std::size_t begin, std::size_t end, WallSums& sums);
+  template <NormalLaw N, FrictionModel F>
+  void analyticWalls(double t, std::size_t begin, std::size_t end, WallSums& sums);
   template <NormalLaw N, FrictionModel F> void meshWallForces(double t, WallSums& sums);
   // One particle-wall contact: normal force and friction on particle i (lab frame), history updated.
   template <NormalLaw N, FrictionModel F>
@@ -134,7 +155,7 @@ private:
                                               double frictionCap, double historyDamping,
                                               double& frictionPower) const;
   void computeForcesDispatch(double t);
-  void refreshPairs();
+  bool refreshPairs();
   void checkFinite() const;
   [[noreturn]] void overlapFailure(double overlap, double rStar, int i, int j, double t) const;
   [[noreturn]] void escapeFailure(int i, const Vec3& position, double t) const;
@@ -155,6 +176,13 @@ private:
     bool touching; // mirrors pairs_[k].h.touching
   };
   std::vector<HotPair> hot_;
+  // Pair k: false if not touching (released if it was), else its force on i and n x F_t. Raw restrict
+  // views, so the compiler keeps the particle loads apart from the history stores.
+  template <NormalLaw N, FrictionModel F>
+  [[gnu::always_inline]] bool pairForce(const Vec3* __restrict x, const Vec3* __restrict v,
+                                        const Vec3* __restrict w, const double* __restrict radius,
+                                        HotPair* __restrict hot, PairContact* __restrict pairs, std::size_t k,
+                                        double t, WallSums& sums, Vec3& fi, Vec3& nxf);
   std::vector<unsigned char> wallMask_;      // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
   std::vector<int> compartment_;             // compartmented box: each particle's box
@@ -178,6 +206,16 @@ private:
   EnergyTotals totals_;
   long contactEvaluations_ = 0;
   long dampingCaps_ = 0;
+
+  // The parallel step (pool_ set): pairs in fixed chunks compute their forces into slots_, then particles in
+  // fixed chunks add them up in pair order (the serial loop's order) and meet their walls. Chunk sums of
+  // the ledger are combined in chunk order by both loops, so every number is independent of the threads.
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<PairForce> slots_;
+  std::vector<int> firstBegin_;     // pairs (i, *) are [firstBegin_[i], firstBegin_[i + 1])
+  std::vector<int> secondBegin_;    // pairs (*, j) are secondPairs_[secondBegin_[j] ... secondBegin_[j + 1])
+  std::vector<int> secondPairs_;    // pair indices by second particle, in pair order
+  std::vector<WallSums> chunkSums_; // one per pair chunk, then one per particle chunk
 };
 
 } // namespace pdamp
