@@ -8,11 +8,11 @@
 // (engine/system/LatticeFill, seed 1) and settles under gravity for a fixed, short time with the settling
 // drag on (kSettleTime); it is shaken from there: a warm-up, then a fixed number of timed steps.
 //
-//   build/bench/bench_scaling [runs] [maxN] [threads]
+//   build/bench/bench_scaling [runs] [maxN] [threads] [minN]
 //
 // runs (default 5): timed runs per size, each a fresh DemSystem from the same settled bed; medians printed.
-// maxN (default 100000): the largest bed. threads (default 2): the parallel count compared with one thread
-// at the sizes >= 10^4.
+// maxN (default 100000), minN (default 58): the range of beds. threads (default 2): the parallel count
+// compared with one thread at the sizes >= 10^4; 1 skips the comparison.
 #include "engine/system/LatticeFill.h"
 #include "engine/system/Settler.h"
 #include "scenarios/ModelSetup.h"
@@ -136,7 +136,8 @@ double loadAverage() {
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const int maxN = argc > 2 ? std::atoi(argv[2]) : 100000;
-  const int threads = argc > 3 ? std::max(2, std::atoi(argv[3])) : 2;
+  const int threads = argc > 3 ? std::max(1, std::atoi(argv[3])) : 2;
+  const int minN = argc > 4 ? std::atoi(argv[4]) : 58;
   constexpr long kWarmup = 100;
   std::printf("bench_scaling: %d runs per size, load average %.2f at start\n", runs, loadAverage());
   std::printf("%8s %8s %6s %7s %8s %9s %8s %10s %11s %10s %8s\n", "N", "edge mm", "fill", "prep s", "steps",
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int n : {58, 550, 10000, 100000}) {
     if (n > maxN) break;
+    if (n < minN) continue;
     resetPeakRss();
     const Bed b = prepare(n);
     const long steps = timedSteps(n);
@@ -165,15 +167,16 @@ int main(int argc, char** argv) {
     perParticleStep.push_back(median(ps));
     sizes.push_back(n);
   }
-  if (sizes.size() >= 2) {
-    const double at550 = perParticleStep[std::min<std::size_t>(1, sizes.size() - 1)];
+  if (sizes.size() >= 2 && sizes[1] == 550) {
+    const double at550 = perParticleStep[1];
     std::printf("ns per particle-step at %d / at %d: %.2f (target <= 1.5 from 550 to 10^5)\n", sizes.back(),
                 sizes[1], perParticleStep.back() / at550);
   }
 
   // One thread against `threads`, interleaved run by run so that other load on the machine hits both alike.
   for (int n : {10000, 100000}) {
-    if (n > maxN) break;
+    if (n > maxN || threads < 2) break;
+    if (n < minN) continue;
     const Bed b = prepare(n);
     const long steps = timedSteps(n);
     std::vector<double> one, many;
