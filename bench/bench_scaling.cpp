@@ -1,5 +1,5 @@
-// Cost per particle-step and per contact from 58 to 10^5 spheres, one thread; then one against two threads
-// at large N, interleaved run by run.
+// Cost per particle-step and per contact from 58 to 10^5 spheres, one thread; and one against two threads
+// from 550 on, interleaved run by run.
 //
 // Every bed is the baseline's: spheres of 5 mm (S235) in an AL6060 cube, shaken along x at 100 Hz with
 // Gamma = 10, Gear5, sliding friction mu = 0.1, dt auto. The cube grows with N so that the fill ratio stays
@@ -12,7 +12,7 @@
 //
 // runs (default 5): timed runs per size, each a fresh DemSystem from the same settled bed; medians printed.
 // maxN (default 100000), minN (default 58): the range of beds. threads (default 2): the parallel count
-// compared with one thread at the sizes >= 10^4; 1 skips the comparison.
+// compared with one thread at the sizes >= 550, each run interleaved with a single-thread one; 1 skips it.
 #include "engine/system/LatticeFill.h"
 #include "engine/system/Settler.h"
 #include "scenarios/ModelSetup.h"
@@ -150,13 +150,19 @@ int main(int argc, char** argv) {
     resetPeakRss();
     const Bed b = prepare(n);
     const long steps = timedSteps(n);
-    std::vector<double> ps, pc, us;
+    // From 550 on, each single-thread run is followed by one on `threads` (interleaved, so that other load on
+    // the machine hits both alike).
+    const bool compare = threads >= 2 && n >= 550;
+    std::vector<double> ps, pc, us, many;
     Timing last;
     for (int k = 0; k < runs; ++k) {
       last = timeSteps(b, 1, kWarmup, steps);
       ps.push_back(1e9 * last.seconds / (static_cast<double>(last.steps) * n));
       pc.push_back(1e9 * last.seconds / static_cast<double>(last.contacts));
       us.push_back(1e6 * last.seconds / static_cast<double>(last.steps));
+      if (compare)
+        many.push_back(1e9 * timeSteps(b, threads, kWarmup, steps).seconds /
+                       (static_cast<double>(steps) * n));
     }
     const double contactsPerParticle =
         static_cast<double>(last.contacts) / (static_cast<double>(last.steps) * n);
@@ -164,6 +170,11 @@ int main(int argc, char** argv) {
                 b.prepareSeconds, steps, last.rebuilds, contactsPerParticle, median(ps), median(pc),
                 median(us), peakRssMb());
     std::fflush(stdout);
+    if (compare)
+      std::printf(
+          "%8s %d threads: %.1f ns/particle-step, speed-up %.2f over 1 thread (medians of %d interleaved "
+          "runs; load average %.2f)\n",
+          "", threads, median(many), median(ps) / median(many), runs, loadAverage());
     perParticleStep.push_back(median(ps));
     sizes.push_back(n);
   }
@@ -173,23 +184,5 @@ int main(int argc, char** argv) {
                 sizes[1], perParticleStep.back() / at550);
   }
 
-  // One thread against `threads`, interleaved run by run so that other load on the machine hits both alike.
-  for (int n : {10000, 100000}) {
-    if (n > maxN || threads < 2) break;
-    if (n < minN) continue;
-    const Bed b = prepare(n);
-    const long steps = timedSteps(n);
-    std::vector<double> one, many;
-    for (int k = 0; k < runs; ++k) {
-      one.push_back(timeSteps(b, 1, kWarmup, steps).seconds);
-      many.push_back(timeSteps(b, threads, kWarmup, steps).seconds);
-    }
-    std::printf("N %6d: 1 thread %.1f ns/particle-step, %d threads %.1f ns/particle-step: speed-up %.2f "
-                "(medians of %d interleaved runs of %ld steps; load average %.2f)\n",
-                n, 1e9 * median(one) / (static_cast<double>(steps) * n), threads,
-                1e9 * median(many) / (static_cast<double>(steps) * n), median(one) / median(many), runs,
-                steps, loadAverage());
-    std::fflush(stdout);
-  }
   return 0;
 }

@@ -12,9 +12,9 @@ namespace pdamp {
 
 namespace {
 
-// About 20-50 us of spinning before a thread sleeps: longer than the serial gap between the runs of one
-// step, far shorter than a step at large N.
-constexpr int kSpin = 4000;
+// A few microseconds of spinning before a thread sleeps: about the serial gap between the runs of one step.
+// Longer spins would burn the time slices of a machine shared with other work.
+constexpr int kSpin = 500;
 
 inline void relax() {
 #if defined(__x86_64__) || defined(__i386__)

@@ -399,6 +399,7 @@ void DemSystem::analyticWalls(double t, std::size_t begin, std::size_t end, Wall
 void DemSystem::buildPairIndex() {
   const std::size_t n = particles_.size(), m = hot_.size();
   slots_.resize(m);
+  touching_.resize(m);
   firstBegin_.assign(n + 1, 0);
   secondBegin_.assign(n + 1, 0);
   for (const HotPair& h : hot_) {
@@ -428,6 +429,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   HotPair* __restrict hot = hot_.data();
   PairContact* __restrict pairs = pairs_.data();
   PairForce* __restrict slots = slots_.data();
+  unsigned char* __restrict touch = touching_.data();
 
   // Each pair's force into its own slot.
   auto pairTask = [&](int c) {
@@ -436,7 +438,9 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
     WallSums& sums = chunkSums_[static_cast<std::size_t>(c)];
     for (std::size_t k = begin; k < end; ++k) {
       Vec3 fi, nxf;
-      if (pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf)) {
+      const bool touching = pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf);
+      touch[k] = touching;
+      if (touching) {
         slots[k].f = fi;
         if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
       }
@@ -459,12 +463,12 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       Vec3 f = force[i], tq = torque[i];
       for (int s = secondBegin[i]; s < secondBegin[i + 1]; ++s) {
         const std::size_t k = static_cast<std::size_t>(secondPairs[s]);
-        if (!hot[k].touching) continue;
+        if (!touch[k]) continue;
         f -= slots[k].f;
         if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
       }
       for (int k = firstBegin[i]; k < firstBegin[i + 1]; ++k) {
-        if (!hot[k].touching) continue;
+        if (!touch[k]) continue;
         f += slots[k].f;
         if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
       }

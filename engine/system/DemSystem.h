@@ -212,7 +212,8 @@ private:
   // the ledger are combined in chunk order by both loops, so every number is independent of the threads.
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PairForce> slots_;
-  std::vector<int> firstBegin_;     // pairs (i, *) are [firstBegin_[i], firstBegin_[i + 1])
+  std::vector<unsigned char> touching_; // per pair, this step: the sums read these bytes, not hot_
+  std::vector<int> firstBegin_;         // pairs (i, *) are [firstBegin_[i], firstBegin_[i + 1])
   std::vector<int> secondBegin_;    // pairs (*, j) are secondPairs_[secondBegin_[j] ... secondBegin_[j + 1])
   std::vector<int> secondPairs_;    // pair indices by second particle, in pair order
   std::vector<WallSums> chunkSums_; // one per pair chunk, then one per particle chunk
