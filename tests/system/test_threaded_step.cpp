@@ -1,6 +1,6 @@
 // The threaded step loop against the serial one: a shaken bed of 3000 spheres, hit hard enough that the
 // neighbour list is rebuilt during the run, must give bit-identical states, forces, energy ledger and
-// container force on 1 (the serial loop), 2 and 3 threads, for every friction law and wall kind.
+// container force on 1 (the serial loop), 2 and 3 threads, for every normal law, friction law and wall kind.
 #include "engine/system/LatticeFill.h"
 #include "geometry/ProceduralMeshes.h"
 #include "tests/system/SceneHelpers.h"
@@ -39,7 +39,7 @@ struct Outcome {
 // The baseline's fill ratio in a cube of edge 0.04 m (3000 / 58)^(1/3) = 0.149 m, ordered layers, every
 // sphere launched at up to 0.5 m/s in a seeded direction so that contacts form and break and the skin is
 // crossed; the container shakes at 100 Hz, Gamma 10.
-Outcome run(FrictionModel friction, WallKind kind, int threads) {
+Outcome run(NormalLaw law, FrictionModel friction, WallKind kind, int threads) {
   const double edge = 0.04 * std::cbrt(kCount / 58.0);
   const LatticeFillResult fill = latticeFill(Vec3::Constant(0.5 * edge), kR, kCount, Vec3(0, 0, -1), 1);
   ParticleSet p;
@@ -60,6 +60,8 @@ Outcome run(FrictionModel friction, WallKind kind, int threads) {
     walls = ContainerWalls::mesh(std::make_shared<const TriangleMesh>(makeBox(Vec3::Constant(edge))));
   }
   DemSettings s;
+  s.normalLaw = law;
+  s.linearReferenceSpeed = 1.0; // the linear law's contact time is Hertz's at 1 m/s
   s.friction = friction;
   s.mu = 0.1;
   s.dt = 1.5e-6;
@@ -98,16 +100,16 @@ void expectIdentical(const Outcome& a, const Outcome& b) {
   EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
-void checkLaw(FrictionModel friction, WallKind kind) {
-  const Outcome serial = run(friction, kind, 1);
+void checkLaw(FrictionModel friction, WallKind kind, NormalLaw law = NormalLaw::Gonthier) {
+  const Outcome serial = run(law, friction, kind, 1);
   EXPECT_EQ(serial.threads, 1);
   // The scene must exercise what the threads share: many contacts, released and re-formed, and rebuilds of
   // the pair list (with its per-particle index) during the run.
   EXPECT_GT(serial.evaluations, kCount * kSteps / 2); // more than half a contact per particle and step
-  EXPECT_GE(serial.rebuilds, 2); // the first, and at least one during the run
+  EXPECT_GE(serial.rebuilds, 2);                      // the first, and at least one during the run
   EXPECT_GT(serial.totals.normalDissipation, 0.0);
   for (int threads : {2, 3}) {
-    const Outcome parallel = run(friction, kind, threads);
+    const Outcome parallel = run(law, friction, kind, threads);
     EXPECT_EQ(parallel.threads, threads);
     expectIdentical(serial, parallel);
   }
@@ -123,6 +125,18 @@ TEST(ThreadedStep, StickingFrictionBoxIsBitIdentical) {
 
 TEST(ThreadedStep, FrictionlessBoxIsBitIdentical) {
   checkLaw(FrictionModel::None, WallKind::Box);
+}
+
+TEST(ThreadedStep, LiggghtsHertzHistoryBoxIsBitIdentical) {
+  checkLaw(FrictionModel::History, WallKind::Box, NormalLaw::LiggghtsHertz);
+}
+
+TEST(ThreadedStep, LiggghtsHertzHistoryMeshIsBitIdentical) {
+  checkLaw(FrictionModel::History, WallKind::Mesh, NormalLaw::LiggghtsHertz);
+}
+
+TEST(ThreadedStep, LinearStickingCylinderIsBitIdentical) {
+  checkLaw(FrictionModel::Sticking, WallKind::Cylinder, NormalLaw::Linear);
 }
 
 TEST(ThreadedStep, CylinderIsBitIdentical) {
