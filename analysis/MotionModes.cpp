@@ -147,7 +147,8 @@ void validate(std::span<const ModeSnapshot> snapshots, const ModeBed& bed, doubl
     throw InputError("motion modes: criteria need positive layerThickness, minLayerPopulation, stillSpeed, "
                      "shuttleMax, minClearance and decoupledSpeed, and irregularSpread > "
                      "stillSpeed, shuttleMin > shuttleMax, decoupledCounter > coupledCounter, coupledSpeed > "
-                     "decoupledSpeed (otherwise the mode regions overlap)");
+                     "decoupledSpeed (otherwise the mode regions overlap), positive bodySpread and a "
+                     "non-negative freeTravel");
   for (std::size_t k = 0; k < snapshots.size(); ++k) {
     const ModeSnapshot& s = snapshots[k];
     const std::string where = "motion modes: snapshot " + std::to_string(k) + ": ";
@@ -413,8 +414,8 @@ MotionModeResult classifyMotionMode(std::span<const ModeSnapshot> snapshots, con
   const double shuttleScale = c.shuttleMin - c.shuttleMax;
   // The bed's alternation between the walls: the shuttle of its extreme spheres, or the swing of its centre
   // of mass for a bed that moves as a body (an agitated fluid sloshes too, with a larger spread).
-  const double bodyLike = maxSpread < c.bodySpread ? 1.0 : 0.0;
-  const double absShuttle = std::max(std::abs(shuttle), bodyLike * swingRatio);
+  const bool bodyLike = maxSpread < c.bodySpread;
+  const double absShuttle = bodyLike ? std::max(std::abs(shuttle), swingRatio) : std::abs(shuttle);
   m["alternation"] = absShuttle;
   const Condition resting{{"alternation", absShuttle, true, c.shuttleMax, shuttleScale}, std::nullopt};
   const Condition coupled{{"counterMotion", counterMotion, true, c.coupledCounter, speedScale},
