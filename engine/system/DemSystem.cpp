@@ -116,9 +116,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
                                         particles_.mass[i], pp.restitution->restitution(1.0),
                                         settings_.linearReferenceSpeed);
     wallKt_[i] = 8.0 * pp.gStar * sr;
-    wallMt_[i] = 2.0 / 7.0 * particles_.mass[i];
-    wallMaxDamping_[i] = kDampingStability / settings_.dt * particles_.mass[i];
-    wallFrictionCap_[i] = kFrictionStability / settings_.dt * wallMt_[i];
+    wallMt_[i] = 2.0 / 7.0 * particles_.mass[i]; // the damping caps: scaleDampingCaps, at the first rebuild
   }
 
   if (settings_.threads > 1 && static_cast<long>(n) >= settings_.parallelMinParticles) {
@@ -217,18 +215,63 @@ bool DemSystem::refreshPairs() {
                                   pp.restitution->restitution(1.0), settings_.linearReferenceSpeed);
     c.ktCoeff = 8.0 * pp.gStar * std::sqrt(c.rStar);
     c.tangentialMass = 2.0 / 7.0 * mStar;
-    c.rSum = ri + rj;
-    c.maxDamping = kDampingStability / settings_.dt * mStar;
-    c.frictionCap = kFrictionStability / settings_.dt * c.tangentialMass;
+    c.rSum = ri + rj; // the damping caps: scaleDampingCaps, below
     next.push_back(c);
   }
   pairs_.swap(next);
+  scaleDampingCaps();
   hot_.resize(pairs_.size());
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const PairContact& c = pairs_[k];
     hot_[k] = {c.i, c.j, c.rSum * c.rSum, c.h.touching};
   }
   return true;
+}
+
+namespace {
+// Contacts per sphere up to which the per-contact damping caps hold as they are. A sphere with z capped
+// contacts sees z dampers on its translation and, for friction, on its rotation (r^2 / I = 2.5 / m), and its
+// neighbours' share through the contacts: the largest mass-normalised damping rate of the bed is about
+// 2 z times one contact's share. With the caps at 0.1 per contact (kDampingStability, kFrictionStability,
+// on m* = m/2 and m_t = m/7) that is 0.07 z per step for friction, and Gear's corrector is stable below
+// 0.16 (physics-reference 4.5): z up to 2.
+constexpr double kCapNeighbours = 2.0;
+} // namespace
+
+// The damping caps keep one contact's damping (the Gonthier dashpot, and friction in slow slip, where
+// c = tau mu F_N) inside Gear's stable range; a sphere held by z contacts sees their sum (in a packed bed z
+// is 6-10), so each contact's caps shrink by kCapNeighbours / z once z exceeds kCapNeighbours. Without it a
+// resting 550-sphere bed shaken at 40 Hz, Gamma 1 gained 9 % of its dissipation at dt = t_c/20 and the run
+// was stopped. z counts the candidate pairs of the list (touching or within the skin) and the walls touched
+// at the rebuild: an upper bound of the contacts until the next rebuild, fixed between rebuilds and computed
+// serially, so the caps are the same whatever the thread count. The caps only bind for hard, slow contacts
+// and tend to the laws themselves as dt -> 0.
+void DemSystem::scaleDampingCaps() {
+  const std::size_t n = particles_.size();
+  neighbours_.assign(n, 0);
+  for (const PairContact& c : pairs_) {
+    ++neighbours_[static_cast<std::size_t>(c.i)];
+    ++neighbours_[static_cast<std::size_t>(c.j)];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (walls_.isMesh())
+      neighbours_[i] += static_cast<int>(meshHistory_[i].size());
+    else
+      neighbours_[i] += std::popcount(static_cast<unsigned>(wallMask_[i]));
+  }
+  auto share = [](int z) { return z > kCapNeighbours ? kCapNeighbours / z : 1.0; };
+  const double dt = settings_.dt;
+  for (PairContact& c : pairs_) {
+    const double s = share(
+        std::max(neighbours_[static_cast<std::size_t>(c.i)], neighbours_[static_cast<std::size_t>(c.j)]));
+    c.maxDamping = kDampingStability / dt * c.mStar * s;
+    c.frictionCap = kFrictionStability / dt * c.tangentialMass * s;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = share(neighbours_[i]);
+    wallMaxDamping_[i] = kDampingStability / dt * particles_.mass[i] * s;
+    wallFrictionCap_[i] = kFrictionStability / dt * wallMt_[i] * s;
+  }
 }
 
 // A new contact takes its approach speed now. Paper Eq. (12) leaves open what happens when a contact that

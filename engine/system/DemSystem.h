@@ -114,7 +114,8 @@ private:
     double ktCoeff = 0, tangentialMass = 0, rStar = 0, mStar = 0;
     // Per-pair constants of the contact loop, computed once when the pair enters the candidate list (dt is
     // fixed for a DemSystem): r_i + r_j, the Gonthier damping cap kDampingStability m*/dt and the friction
-    // cap kFrictionStability m_t/dt. Same expressions as in the loop, so the values are bit-identical.
+    // cap kFrictionStability m_t/dt, both scaled down for spheres with many contacts at each list rebuild
+    // (scaleDampingCaps).
     double rSum = 0, maxDamping = 0, frictionCap = 0;
     ContactHistory h;
   };
@@ -156,6 +157,7 @@ private:
                                               double& frictionPower) const;
   void computeForcesDispatch(double t);
   bool refreshPairs();
+  void scaleDampingCaps();
   void checkFinite() const;
   [[noreturn]] void overlapFailure(double overlap, double rStar, int i, int j, double t) const;
   [[noreturn]] void escapeFailure(int i, const Vec3& position, double t) const;
@@ -183,7 +185,8 @@ private:
                                         const Vec3* __restrict w, const double* __restrict radius,
                                         HotPair* __restrict hot, PairContact* __restrict pairs, std::size_t k,
                                         double t, WallSums& sums, Vec3& fi, Vec3& nxf);
-  std::vector<unsigned char> wallMask_;      // analytic walls, per particle: bit w set while touching wall w
+  std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
+  std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
   std::vector<int> compartment_;             // compartmented box: each particle's box
   // Mesh walls: candidate triangles per particle, and the history of each touching feature (sorted by key).
