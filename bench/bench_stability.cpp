@@ -1,7 +1,8 @@
 // Where the methods fail: for every integrator and normal law, the time step is stepped up as a fraction of
 // the contact time t_c (t_c / N, N = 128 ... 1) until the run fails, for
-//  - a binary impact (5 mm steel spheres at 1 m/s, e = 0.8 and 0.5). Two limits: accuracy, the last N with
-//    the restitution within 0.01 of e (all three laws give exactly e as dt -> 0); stability, the last N
+//  - a binary impact (5 mm steel spheres at 1 m/s, e = 0.8, 0.5 and 0.36, the lowest e of the shipped e(v)
+//    tables). Two limits: accuracy, the last N with the restitution within 0.01 of e (all three laws give
+//    exactly e as dt -> 0; the automatic rule's 23 dbar/e is sized on this limit); stability, the last N
 //    before e > 1 (energy gain), e < 0 or pdamp stopping the run (overlap beyond 5 % of R*, non-finite
 //    state, an impact that does not end);
 //  - the baseline point (scenarios/baseline.yaml: 58 spheres of 5 mm, 100 Hz, Gamma 10; 10 periods, 2
@@ -55,7 +56,7 @@ void impacts() {
       "unstable |\n|---|---|---|---|---|---|\n");
   for (auto integrator : {IntegratorChoice::Gear5, IntegratorChoice::VelocityVerlet}) {
     for (auto law : {NormalLaw::Gonthier, NormalLaw::LiggghtsHertz, NormalLaw::Linear}) {
-      for (double e : {0.8, 0.5}) {
+      for (double e : {0.8, 0.5, 0.36}) {
         BinaryImpactSetup s;
         s.sphere = *builtinMaterial("S235");
         s.restitution = std::make_shared<ConstantRestitution>(e);
@@ -90,7 +91,7 @@ void impacts() {
           stable = n;
           if (!accuracyLost) accurate = n;
         }
-        std::printf("| %s | %s | %.1f | %g | %g | %s |\n", integratorName(integrator), normalLawName(law), e,
+        std::printf("| %s | %s | %.2g | %g | %g | %s |\n", integratorName(integrator), normalLawName(law), e,
                     accurate, stable, failure.c_str());
         std::fflush(stdout);
       }

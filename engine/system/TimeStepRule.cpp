@@ -30,7 +30,7 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
   c.contactTime = 1e300;
   const bool linear = law == NormalLaw::Linear;
   if (linear && !(linearSpeed > 0.0)) throw InputError("the linear normal law needs a reference speed > 0");
-  // The 46 a rule below is Gear's limit for the Gonthier coefficient a = dbar/e; the other laws' dashpots
+  // The 23 a rule below is Gear's accuracy for the Gonthier coefficient a = dbar/e; the other laws' dashpots
   // stay below c dt / m* = 0.13 at 20 steps per contact for e >= 0.3 (performance.md, stability limits).
   if (law != NormalLaw::Gonthier) dampingFactor = 0.0;
   for (const auto& k : contacts) {
@@ -41,10 +41,13 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
     }
   }
   // 20 steps per contact keep Gear's restitution error near 4e-4 (physics-reference 4.5) at peak omega dt of
-  // 0.2, inside its stable range for e >= 0.75. Heavier damping (dbar/e = a) shrinks Gear's stable range
-  // roughly as omega dt < 0.175 / a; take twice that margin: 46 a steps per contact.
+  // 0.2, inside its stable range for e >= 0.75. Heavier damping (dbar/e = a) needs more for the same
+  // accuracy: a binary impact rebounds within 0.01 of e from N = 10, 32 and 48 steps per contact at e = 0.8,
+  // 0.5 and 0.36 (a = 0.37, 1.43, 2.45; bench_stability impact), about 20 a; 23 a keeps the error below
+  // 2e-3 (test TableRestitution.BinaryImpactReboundsWithTheTablesValue). Stability is not what binds: the
+  // damping caps hold it down to N = 3 (scaled for spheres with many contacts, DemSystem).
   const bool asked = stepsPerContact > 0.0;
-  const double perContact = asked ? stepsPerContact : std::max(20.0, 46.0 * dampingFactor);
+  const double perContact = asked ? stepsPerContact : std::max(20.0, 23.0 * dampingFactor);
   const int n = wholeSteps(c.contactTime / perContact, period);
   c.stepsPerPeriod = n;
   c.dt = period / n;

@@ -25,8 +25,8 @@ struct ContactCandidate {
 };
 
 // referenceSpeed: the largest relative impact speed expected; dampingFactor: the largest dbar/e in use
-// (heavier Gonthier damping needs more steps per contact for Gear's stability, physics-reference 4.5).
-// stepsPerContact > 0 replaces the rule's max(20, 46 dbar/e) by a fixed t_c / dt (`dt: {steps_per_contact:
+// (heavier Gonthier damping needs more steps per contact for the same accuracy of Gear's restitution).
+// stepsPerContact > 0 replaces the rule's max(20, 23 dbar/e) by a fixed t_c / dt (`dt: {steps_per_contact:
 // N}`), so that accuracy studies can step through t_c / N whatever the excitation makes t_c.
 // The contact time is the law's: Hertz at referenceSpeed for gonthier and liggghts-hertz; for linear the
 // analytic pi/omega_d, which the law's stiffness makes equal to Hertz at linearSpeed whatever the impact.

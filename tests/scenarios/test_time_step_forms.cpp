@@ -48,7 +48,7 @@ TEST(TimeStepForms, StepsPerContactIsTheContactTimeOverN) {
   }
 }
 
-// At e = 0.8 the auto rule's damping term 46 dbar/e (dbar = 0.299: 17.2) stays below 20, so auto is t_c / 20.
+// At e = 0.8 the auto rule's damping term 23 dbar/e (dbar = 0.299: 8.6) stays below 20, so auto is t_c / 20.
 TEST(TimeStepForms, TwentyStepsPerContactIsWhatAutoPicksAtTheBaseline) {
   const Scenario automatic = loadScenarioFile(kBaseline);
   const Scenario twenty = loadScenarioFile(kBaseline, {"simulation.dt={steps_per_contact: 20}"});
