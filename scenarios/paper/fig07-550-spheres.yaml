@@ -12,9 +12,9 @@
 # Contact: the paper's standard setting (Sect. 3.3), sliding friction mu = 0.1 and the e(v) tables of the
 # impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
 # (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
-# Run time here: the fill takes under a minute; the 108 points need 1.15e8 steps in all (dt = t_c/84, set by
-# the damping of the e(v) tables; 4.2e7 of them at 40 Hz), about 1 h on one thread at 60 ns per particle-step,
-# half that on both cores. Estimated from single points, not timed as a whole (scenarios/README.md).
+# Run time here: the fill takes under a minute; the 108 points need 5.16e7 steps in all (dt = t_c/20 ...
+# t_c/57, 23 dbar/e for the e(v) tables' damping; 2.1e7 of them at 40 Hz): 35.7 min of CPU, 41.9 min of wall
+# time on two threads of this shared 2-core machine (docs/maps.md).
 name: fig07-550-spheres
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 550, radius: 0.0025, material: S235}]
