@@ -14,7 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <tuple>
 
 namespace pdamp {
 
@@ -98,6 +100,16 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
   } else {
     wallContacts_.assign(n * ContainerWalls::kMaxAnalyticWalls, ContactHistory{});
     wallMask_.assign(n, 0);
+  }
+  // Sphere kinds: equal material, radius and mass give bit-identical pair constants (pairKind).
+  {
+    std::map<std::tuple<int, double, double>, int> kinds;
+    sphereKind_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      sphereKind_[i] = kinds
+                           .try_emplace({particles_.material[i], particles_.radius[i], particles_.mass[i]},
+                                        static_cast<int>(kinds.size()))
+                           .first->second;
   }
   compartment_.assign(n, 0);
   const Vec3 c0 = motion_.position(time_);
@@ -205,17 +217,7 @@ bool DemSystem::refreshPairs() {
     PairContact c;
     c.i = i;
     c.j = j;
-    const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-    const PairProperties& pp = table_.get(particles_.material[a], particles_.material[b]);
-    const double ri = particles_.radius[a], rj = particles_.radius[b];
-    c.rStar = ri * rj / (ri + rj);
-    const double mStar = particles_.mass[a] * particles_.mass[b] / (particles_.mass[a] + particles_.mass[b]);
-    c.mStar = mStar;
-    c.law = normalLawCoefficients(settings_.normalLaw, pp.eStar, pp.gStar, c.rStar, mStar,
-                                  pp.restitution->restitution(1.0), settings_.linearReferenceSpeed);
-    c.ktCoeff = 8.0 * pp.gStar * std::sqrt(c.rStar);
-    c.tangentialMass = 2.0 / 7.0 * mStar;
-    c.rSum = ri + rj; // the damping caps: scaleDampingCaps, below
+    c.kind = pairKind(i, j);
     next.push_back(c);
   }
   pairs_.swap(next);
@@ -223,7 +225,8 @@ bool DemSystem::refreshPairs() {
   hot_.resize(pairs_.size());
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const PairContact& c = pairs_[k];
-    hot_[k] = {c.i, c.j, c.rSum * c.rSum, c.h.touching};
+    const double rSum = pairKinds_[static_cast<std::size_t>(c.kind)].rSum;
+    hot_[k] = {c.i, c.j, rSum * rSum, c.h.touching};
   }
   return true;
 }
@@ -264,14 +267,36 @@ void DemSystem::scaleDampingCaps() {
   for (PairContact& c : pairs_) {
     const double s = share(
         std::max(neighbours_[static_cast<std::size_t>(c.i)], neighbours_[static_cast<std::size_t>(c.j)]));
-    c.maxDamping = kDampingStability / dt * c.mStar * s;
-    c.frictionCap = kFrictionStability / dt * c.tangentialMass * s;
+    const PairConstants& k = pairKinds_[static_cast<std::size_t>(c.kind)];
+    c.maxDamping = kDampingStability / dt * k.mStar * s;
+    c.frictionCap = kFrictionStability / dt * k.tangentialMass * s;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double s = share(neighbours_[i]);
     wallMaxDamping_[i] = kDampingStability / dt * particles_.mass[i] * s;
     wallFrictionCap_[i] = kFrictionStability / dt * wallMt_[i] * s;
   }
+}
+
+int DemSystem::pairKind(int i, int j) {
+  const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+  const std::uint64_t key =
+      (static_cast<std::uint64_t>(sphereKind_[a]) << 32) | static_cast<std::uint32_t>(sphereKind_[b]);
+  const auto [it, inserted] = pairKindOf_.try_emplace(key, static_cast<int>(pairKinds_.size()));
+  if (!inserted) return it->second;
+  const PairProperties& pp = table_.get(particles_.material[a], particles_.material[b]);
+  const double ri = particles_.radius[a], rj = particles_.radius[b];
+  PairConstants c;
+  c.rStar = ri * rj / (ri + rj);
+  const double mStar = particles_.mass[a] * particles_.mass[b] / (particles_.mass[a] + particles_.mass[b]);
+  c.mStar = mStar;
+  c.law = normalLawCoefficients(settings_.normalLaw, pp.eStar, pp.gStar, c.rStar, mStar,
+                                pp.restitution->restitution(1.0), settings_.linearReferenceSpeed);
+  c.ktCoeff = 8.0 * pp.gStar * std::sqrt(c.rStar);
+  c.tangentialMass = 2.0 / 7.0 * mStar;
+  c.rSum = ri + rj;
+  pairKinds_.push_back(c);
+  return it->second;
 }
 
 // A new contact takes its approach speed now. Paper Eq. (12) leaves open what happens when a contact that
@@ -363,8 +388,8 @@ void DemSystem::initForces(std::size_t begin, std::size_t end) {
 template <NormalLaw N, FrictionModel F>
 inline bool DemSystem::pairForce(const Vec3* __restrict x, const Vec3* __restrict v, const Vec3* __restrict w,
                                  const double* __restrict radius, HotPair* __restrict hot,
-                                 PairContact* __restrict pairs, std::size_t k, double t, WallSums& sums,
-                                 Vec3& fi, Vec3& nxf) {
+                                 PairContact* __restrict pairs, const PairConstants* __restrict kinds,
+                                 std::size_t k, double t, WallSums& sums, Vec3& fi, Vec3& nxf) {
   HotPair& hp = hot[k];
   const std::size_t i = static_cast<std::size_t>(hp.i), j = static_cast<std::size_t>(hp.j);
   const Vec3 d = x[i] - x[j];
@@ -378,22 +403,23 @@ inline bool DemSystem::pairForce(const Vec3* __restrict x, const Vec3* __restric
   }
   hp.touching = true;
   PairContact& c = pairs[k];
+  const PairConstants& pc = kinds[c.kind];
   ++sums.evaluations;
   const double dist = std::sqrt(dist2);
   const Vec3 nrm = (1.0 / dist) * d;
-  const double overlap = c.rSum - dist;
-  if (overlap > settings_.maxOverlapRatio * c.rStar) overlapFailure(overlap, c.rStar, c.i, c.j, t);
+  const double overlap = pc.rSum - dist;
+  if (overlap > settings_.maxOverlapRatio * pc.rStar) overlapFailure(overlap, pc.rStar, c.i, c.j, t);
   Vec3 vRel = v[i] - v[j];
   if constexpr (F != FrictionModel::None) vRel -= (radius[i] * w[i] + radius[j] * w[j]).cross(nrm);
   const double overlapRate = -vRel.dot(nrm);
   if (!c.h.touching || overlapRate > c.h.approachSpeed)
     updateApproach<F>(c.h, overlapRate, table_.get(particles_.material[i], particles_.material[j]));
-  const NormalForce fn = normalForce<N>(c.law, overlap, overlapRate, c.h.damping, c.maxDamping, sums.caps);
+  const NormalForce fn = normalForce<N>(pc.law, overlap, overlapRate, c.h.damping, c.maxDamping, sums.caps);
   sums.normalPower += fn.dissipatedPower;
   fi = fn.force * nrm;
   if constexpr (F != FrictionModel::None) {
-    const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, c.ktCoeff, c.tangentialMass,
-                                       c.frictionCap, c.law.tangentialDamping, sums.frictionPower);
+    const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, pc.ktCoeff, pc.tangentialMass,
+                                       c.frictionCap, pc.law.tangentialDamping, sums.frictionPower);
     fi += ft;
     nxf = nrm.cross(ft); // both torques are -r n x F_t (physics-reference 3.1)
   }
@@ -410,13 +436,14 @@ template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double 
   Vec3* __restrict torque = p.torque.data();
   HotPair* __restrict hot = hot_.data();
   PairContact* __restrict pairs = pairs_.data();
+  const PairConstants* __restrict kinds = pairKinds_.data();
   const std::size_t pairCount = hot_.size();
   for (std::size_t begin = 0; begin < pairCount; begin += kPairChunk) {
     const std::size_t end = std::min(pairCount, begin + kPairChunk);
     WallSums sums;
     for (std::size_t k = begin; k < end; ++k) {
       Vec3 fi, nxf;
-      if (!pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf)) continue;
+      if (!pairForce<N, F>(x, v, w, radius, hot, pairs, kinds, k, t, sums, fi, nxf)) continue;
       const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
       force[i] += fi;
       force[j] -= fi;
@@ -471,6 +498,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   const double* __restrict radius = p.radius.data();
   HotPair* __restrict hot = hot_.data();
   PairContact* __restrict pairs = pairs_.data();
+  const PairConstants* __restrict kinds = pairKinds_.data();
   PairForce* __restrict slots = slots_.data();
   unsigned char* __restrict touch = touching_.data();
 
@@ -481,7 +509,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
     WallSums& sums = chunkSums_[static_cast<std::size_t>(c)];
     for (std::size_t k = begin; k < end; ++k) {
       Vec3 fi, nxf;
-      const bool touching = pairForce<N, F>(x, v, w, radius, hot, pairs, k, t, sums, fi, nxf);
+      const bool touching = pairForce<N, F>(x, v, w, radius, hot, pairs, kinds, k, t, sums, fi, nxf);
       touch[k] = touching;
       if (touching) {
         slots[k].f = fi;
@@ -526,6 +554,9 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
 
 template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) {
   const std::size_t n = particles_.size();
+  // The container's pose for this evaluation, once: every wall loop (and chunk) reads it.
+  wallOrigin_ = motion_.position(t);
+  wallVelocity_ = motion_.velocity(t);
   const bool rebuilt = refreshPairs();
   WallSums total;
   if (pool_) {
@@ -548,7 +579,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) 
     add(total, sums);
   }
   const double dt = settings_.dt;
-  const double wallPower = total.bed.dot(motion_.velocity(t));
+  const double wallPower = total.bed.dot(wallVelocity_);
   bedForce_ = total.bed;
   totals_.containerWork += wallPower * dt;
   totals_.normalDissipation += total.normalPower * dt;
@@ -592,8 +623,8 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
                                    WallSums& sums) {
   constexpr int kWalls = Walls::kWallCount;
   static_assert(kWalls <= ContainerWalls::kMaxAnalyticWalls);
-  const Vec3 c0 = motion_.position(t);
-  const Vec3 vWall = motion_.velocity(t);
+  const Vec3 c0 = wallOrigin_;
+  const Vec3 vWall = wallVelocity_;
   const Vec3* __restrict x = particles_.x.data();
   const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
@@ -623,8 +654,8 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
 // Mesh walls: each particle's candidate triangles (refreshed after it moved half the skin relative to the
 // container), its contacts one per wall feature, and their histories matched by feature key.
 template <NormalLaw N, FrictionModel F> void DemSystem::meshWallForces(double t, WallSums& sums) {
-  const Vec3 c0 = motion_.position(t);
-  const Vec3 vWall = motion_.velocity(t);
+  const Vec3 c0 = wallOrigin_;
+  const Vec3 vWall = wallVelocity_;
   const TriangleMesh& mesh = walls_.triangles();
   const MeshTopology& topology = walls_.topology();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -659,7 +690,8 @@ EnergyState DemSystem::energyState() const {
   for (const PairContact& c : pairs_) {
     const std::size_t i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
     const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
-    s.stored += normalStoredEnergy(settings_.normalLaw, c.law.k, overlap);
+    s.stored +=
+        normalStoredEnergy(settings_.normalLaw, pairKinds_[static_cast<std::size_t>(c.kind)].law.k, overlap);
     s.stored += c.h.spring.energy;
   }
   const Vec3 c0 = motion_.position(time_);

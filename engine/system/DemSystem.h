@@ -15,8 +15,10 @@
 #include "engine/system/EnergyLedger.h"
 #include "geometry/SphereTriangleContact.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -108,15 +110,20 @@ private:
     SpringState spring;
     bool touching = false;
   };
-  struct PairContact {
-    int i = 0, j = 0;
+  // The constants of a pair, fixed for the run: they depend only on the two spheres' material, radius and
+  // mass, so all pairs of the same two kinds of sphere share one record (a monodisperse bed has one) and the
+  // per-pair record below stays small: at 10^5 spheres the pair list is streamed from memory every step.
+  struct PairConstants {
     NormalLawCoefficients law; // law.k: the normal stiffness of the run's law
     double ktCoeff = 0, tangentialMass = 0, rStar = 0, mStar = 0;
-    // Per-pair constants of the contact loop, computed once when the pair enters the candidate list (dt is
-    // fixed for a DemSystem): r_i + r_j, the Gonthier damping cap kDampingStability m*/dt and the friction
-    // cap kFrictionStability m_t/dt, both scaled down for spheres with many contacts at each list rebuild
-    // (scaleDampingCaps).
-    double rSum = 0, maxDamping = 0, frictionCap = 0;
+    double rSum = 0; // r_i + r_j
+  };
+  struct PairContact {
+    int i = 0, j = 0;
+    int kind = 0; // its PairConstants in pairKinds_
+    // The Gonthier damping cap kDampingStability m*/dt and the friction cap kFrictionStability m_t/dt, both
+    // scaled down for spheres with many contacts at each list rebuild (scaleDampingCaps).
+    double maxDamping = 0, frictionCap = 0;
     ContactHistory h;
   };
 
@@ -171,6 +178,10 @@ private:
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<Broadphase> broadphase_;
   std::vector<PairContact> pairs_;
+  std::vector<int> sphereKind_;          // per particle: its (material, radius, mass), numbered from 0
+  std::vector<PairConstants> pairKinds_; // one per ordered pair of sphere kinds met so far
+  std::unordered_map<std::uint64_t, int> pairKindOf_; // (kind of i) * 2^32 + (kind of j) -> pairKinds_ index
+  int pairKind(int i, int j);                         // at list rebuilds only
   // The part of each candidate pair the distance test reads, kept compact: most candidates are not touching.
   struct HotPair {
     int i, j;
@@ -183,8 +194,9 @@ private:
   template <NormalLaw N, FrictionModel F>
   [[gnu::always_inline]] bool pairForce(const Vec3* __restrict x, const Vec3* __restrict v,
                                         const Vec3* __restrict w, const double* __restrict radius,
-                                        HotPair* __restrict hot, PairContact* __restrict pairs, std::size_t k,
-                                        double t, WallSums& sums, Vec3& fi, Vec3& nxf);
+                                        HotPair* __restrict hot, PairContact* __restrict pairs,
+                                        const PairConstants* __restrict kinds, std::size_t k, double t,
+                                        WallSums& sums, Vec3& fi, Vec3& nxf);
   std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
   std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
@@ -199,6 +211,8 @@ private:
   std::vector<MeshHistory> meshNext_;
   std::vector<MeshContact> meshContacts_;
   Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
+  // Container position and velocity at the time of the current force evaluation (set by computeForces).
+  Vec3 wallOrigin_ = Vec3::Zero(), wallVelocity_ = Vec3::Zero();
   std::vector<NormalLawCoefficients> wallLaw_;
   std::vector<double> wallKt_, wallMt_;
   std::vector<double> wallMaxDamping_,
