@@ -2,6 +2,7 @@
 
 #include "engine/collision/Broadphase.h"
 #include "engine/collision/MeshWallQuery.h"
+#include "engine/contact/ContactLanes.h"
 #include "engine/contact/GonthierLaw.h"
 #include "engine/contact/HistoryFriction.h"
 #include "engine/core/Errors.h"
@@ -385,73 +386,199 @@ void DemSystem::initForces(std::size_t begin, std::size_t end) {
 
 // Particle-particle contacts. n points from j to i; the contact point moves with
 // v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n (physics-reference 3.1).
-template <NormalLaw N, FrictionModel F>
-inline bool DemSystem::pairForce(const Vec3* __restrict x, const Vec3* __restrict v, const Vec3* __restrict w,
-                                 const double* __restrict radius, HotPair* __restrict hot,
-                                 PairContact* __restrict pairs, const PairConstants* __restrict kinds,
-                                 std::size_t k, double t, WallSums& sums, Vec3& fi, Vec3& nxf) {
-  HotPair& hp = hot[k];
-  const std::size_t i = static_cast<std::size_t>(hp.i), j = static_cast<std::size_t>(hp.j);
-  const Vec3 d = x[i] - x[j];
-  const double dist2 = d.squaredNorm();
-  if (dist2 >= hp.rSum2) {
-    if (hp.touching) {
-      hp.touching = false;
-      release<F>(pairs[k].h, sums.frictionPower);
+struct DemSystem::LaneGroup {
+  int count = 0;
+  std::size_t k[lanes::kLanes];
+  Vec3 d[lanes::kLanes]; // x_i - x_j
+  double dist2[lanes::kLanes];
+};
+
+template <NormalLaw N, FrictionModel F, class Emit, class Skip>
+void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums& sums, Emit& emit,
+                          Skip& skip) {
+  const Vec3* __restrict x = particles_.x.data();
+  HotPair* __restrict hot = hot_.data();
+  PairContact* __restrict pairs = pairs_.data();
+  LaneGroup g;
+  for (std::size_t k = begin; k < end; ++k) {
+    HotPair& hp = hot[k];
+    const Vec3 d = x[hp.i] - x[hp.j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= hp.rSum2) {
+      if (hp.touching) {
+        hp.touching = false;
+        release<F>(pairs[k].h, sums.frictionPower);
+      }
+      skip(k);
+      continue;
     }
-    return false;
+    hp.touching = true;
+    g.k[g.count] = k;
+    g.d[g.count] = d;
+    g.dist2[g.count] = dist2;
+    if (++g.count == lanes::kLanes) {
+      pairLanes<N, F>(g, t, sums, emit);
+      g.count = 0;
+    }
   }
-  hp.touching = true;
-  PairContact& c = pairs[k];
-  const PairConstants& pc = kinds[c.kind];
-  ++sums.evaluations;
-  const double dist = std::sqrt(dist2);
-  const Vec3 nrm = (1.0 / dist) * d;
-  const double overlap = pc.rSum - dist;
-  if (overlap > settings_.maxOverlapRatio * pc.rStar) overlapFailure(overlap, pc.rStar, c.i, c.j, t);
-  Vec3 vRel = v[i] - v[j];
-  if constexpr (F != FrictionModel::None) vRel -= (radius[i] * w[i] + radius[j] * w[j]).cross(nrm);
-  const double overlapRate = -vRel.dot(nrm);
-  if (!c.h.touching || overlapRate > c.h.approachSpeed)
-    updateApproach<F>(c.h, overlapRate, table_.get(particles_.material[i], particles_.material[j]));
-  const NormalForce fn = normalForce<N>(pc.law, overlap, overlapRate, c.h.damping, c.maxDamping, sums.caps);
-  sums.normalPower += fn.dissipatedPower;
-  fi = fn.force * nrm;
-  if constexpr (F != FrictionModel::None) {
-    const Vec3 ft = tangentialForce<F>(c.h, nrm, vRel, fn.force, overlap, pc.ktCoeff, pc.tangentialMass,
-                                       c.frictionCap, pc.law.tangentialDamping, sums.frictionPower);
-    fi += ft;
-    nxf = nrm.cross(ft); // both torques are -r n x F_t (physics-reference 3.1)
+  if (g.count > 0) pairLanes<N, F>(g, t, sums, emit);
+}
+
+// The contact forces of one group: geometry, normal law and sliding friction in lanes (ContactLanes.h), the
+// rare history updates, the spring laws and the sums lane by lane in pair order. Unused lanes repeat lane 0
+// and are discarded.
+template <NormalLaw N, FrictionModel F, class Emit>
+void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
+  using lanes::kLanes;
+  using lanes::Real;
+  const Vec3* __restrict v = particles_.v.data();
+  const Vec3* __restrict w = particles_.w.data();
+  const double* __restrict radius = particles_.radius.data();
+  PairContact* __restrict pairs = pairs_.data();
+  const PairConstants* __restrict kinds = pairKinds_.data();
+  const int count = g.count;
+  for (int l = count; l < kLanes; ++l) {
+    g.k[l] = g.k[0];
+    g.d[l] = g.d[0];
+    g.dist2[l] = g.dist2[0];
   }
-  return true;
+  lanes::Vec d, vRel, spin;
+  Real dist2, rSum;
+  for (int l = 0; l < kLanes; ++l) {
+    const PairContact& c = pairs[g.k[l]];
+    const std::size_t i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    d.x[l] = g.d[l].x();
+    d.y[l] = g.d[l].y();
+    d.z[l] = g.d[l].z();
+    dist2[l] = g.dist2[l];
+    rSum[l] = kinds[c.kind].rSum;
+    const Vec3 dv = v[i] - v[j];
+    vRel.x[l] = dv.x();
+    vRel.y[l] = dv.y();
+    vRel.z[l] = dv.z();
+    if constexpr (F != FrictionModel::None) {
+      const Vec3 s = radius[i] * w[i] + radius[j] * w[j];
+      spin.x[l] = s.x();
+      spin.y[l] = s.y();
+      spin.z[l] = s.z();
+    }
+  }
+  const Real dist = lanes::sqrt(dist2);
+  const lanes::Vec nrm = (1.0 / dist) * d;
+  const Real overlap = rSum - dist;
+  if constexpr (F != FrictionModel::None) vRel = vRel - lanes::cross(spin, nrm);
+  const Real overlapRate = -lanes::dot(vRel, nrm);
+
+  // Per contact, in pair order: the overlap guard and the approach speed (Gonthier's damping, e(v)).
+  Real lawK, lawDamping, damping, maxDamping;
+  for (int l = 0; l < kLanes; ++l) {
+    PairContact& c = pairs[g.k[l]];
+    const PairConstants& pc = kinds[c.kind];
+    if (l < count) {
+      if (overlap[l] > settings_.maxOverlapRatio * pc.rStar)
+        overlapFailure(overlap[l], pc.rStar, c.i, c.j, t);
+      if (!c.h.touching || overlapRate[l] > c.h.approachSpeed)
+        updateApproach<F>(c.h, overlapRate[l],
+                          table_.get(particles_.material[static_cast<std::size_t>(c.i)],
+                                     particles_.material[static_cast<std::size_t>(c.j)]));
+    }
+    lawK[l] = pc.law.k;
+    lawDamping[l] = pc.law.damping;
+    damping[l] = c.h.damping;
+    maxDamping[l] = c.maxDamping;
+  }
+
+  // Normal law (NormalLaws.h, GonthierLaw.h).
+  Real fn, normalPower;
+  lanes::Mask capped{};
+  if constexpr (N == NormalLaw::Gonthier) {
+    const Real elastic = lawK * overlap * lanes::sqrt(overlap);
+    Real c = elastic * damping;
+    capped = c > maxDamping;
+    c = lanes::select(capped, maxDamping, c);
+    fn = elastic + c * overlapRate;
+    fn = lanes::select(fn < 0.0, lanes::splat(0.0), fn);
+    normalPower = (fn - elastic) * overlapRate;
+  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
+    const Real root = lanes::sqrt(overlap);
+    const Real elastic = lawK * overlap * root;
+    const Real viscous = lawDamping * lanes::sqrt(root) * overlapRate;
+    fn = elastic + viscous;
+    normalPower = viscous * overlapRate;
+  } else {
+    const Real elastic = lawK * overlap;
+    const Real viscous = lawDamping * overlapRate;
+    fn = elastic + viscous;
+    normalPower = viscous * overlapRate;
+  }
+  lanes::Vec f = fn * nrm, nxf{};
+
+  // Sliding friction (FrictionLaws.h, slidingFriction) in lanes.
+  Real frictionPower{};
+  if constexpr (F == FrictionModel::Sliding) {
+    if (settings_.mu > 0.0) {
+      Real frictionCap;
+      for (int l = 0; l < kLanes; ++l) frictionCap[l] = pairs[g.k[l]].frictionCap;
+      const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
+      const Real speed2 = lanes::dot(vt, vt);
+      const lanes::Mask none = (speed2 < 1e-28) | (fn <= 0.0);
+      const Real speed = lanes::sqrt(speed2);
+      const Real muFn = settings_.mu * fn;
+      const Real tauEff =
+          lanes::select(settings_.tau * muFn > frictionCap, frictionCap / muFn, lanes::splat(settings_.tau));
+      const Real magnitude = muFn * lanes::tanh(tauEff * speed);
+      frictionPower = lanes::select(none, lanes::splat(0.0), magnitude * speed);
+      const Real scale = -magnitude / speed;
+      const lanes::Vec ft = {lanes::select(none, lanes::splat(0.0), scale * vt.x),
+                             lanes::select(none, lanes::splat(0.0), scale * vt.y),
+                             lanes::select(none, lanes::splat(0.0), scale * vt.z)};
+      f = f + ft;
+      nxf = lanes::cross(nrm, ft); // both torques are -r n x F_t (physics-reference 3.1)
+    }
+  }
+
+  for (int l = 0; l < count; ++l) {
+    ++sums.evaluations;
+    if constexpr (N == NormalLaw::Gonthier) sums.caps += capped[l] != 0;
+    sums.normalPower += normalPower[l];
+    Vec3 fi(f.x[l], f.y[l], f.z[l]);
+    Vec3 torque(nxf.x[l], nxf.y[l], nxf.z[l]);
+    if constexpr (F == FrictionModel::Sliding) {
+      sums.frictionPower += frictionPower[l];
+    } else if constexpr (F != FrictionModel::None) { // the spring laws, one contact at a time
+      PairContact& c = pairs[g.k[l]];
+      const PairConstants& pc = kinds[c.kind];
+      const Vec3 n(nrm.x[l], nrm.y[l], nrm.z[l]);
+      const Vec3 ft =
+          tangentialForce<F>(c.h, n, Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), fn[l], overlap[l], pc.ktCoeff,
+                             pc.tangentialMass, c.frictionCap, pc.law.tangentialDamping, sums.frictionPower);
+      fi += ft;
+      torque = n.cross(ft);
+    }
+    emit(g.k[l], fi, torque);
+  }
 }
 
 template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double t, WallSums& total) {
   ParticleSet& p = particles_;
-  const Vec3* __restrict x = p.x.data();
-  const Vec3* __restrict v = p.v.data();
-  const Vec3* __restrict w = p.w.data();
   const double* __restrict radius = p.radius.data();
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
-  HotPair* __restrict hot = hot_.data();
-  PairContact* __restrict pairs = pairs_.data();
-  const PairConstants* __restrict kinds = pairKinds_.data();
+  const HotPair* __restrict hot = hot_.data();
+  auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf) {
+    const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
+    force[i] += fi;
+    force[j] -= fi;
+    if constexpr (F != FrictionModel::None) {
+      torque[i] -= radius[i] * nxf;
+      torque[j] -= radius[j] * nxf;
+    }
+  };
+  auto skip = [](std::size_t) {};
   const std::size_t pairCount = hot_.size();
   for (std::size_t begin = 0; begin < pairCount; begin += kPairChunk) {
-    const std::size_t end = std::min(pairCount, begin + kPairChunk);
     WallSums sums;
-    for (std::size_t k = begin; k < end; ++k) {
-      Vec3 fi, nxf;
-      if (!pairForce<N, F>(x, v, w, radius, hot, pairs, kinds, k, t, sums, fi, nxf)) continue;
-      const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
-      force[i] += fi;
-      force[j] -= fi;
-      if constexpr (F != FrictionModel::None) {
-        torque[i] -= radius[i] * nxf;
-        torque[j] -= radius[j] * nxf;
-      }
-    }
+    pairRange<N, F>(begin, std::min(pairCount, begin + kPairChunk), t, sums, emit, skip);
     add(total, sums);
   }
 }
@@ -492,13 +619,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   const std::size_t pairChunks = chunkCount(pairCount, kPairChunk);
   const std::size_t particleChunks = chunkCount(n, kParticleChunk);
   chunkSums_.assign(pairChunks + particleChunks, WallSums{});
-  const Vec3* __restrict x = p.x.data();
-  const Vec3* __restrict v = p.v.data();
-  const Vec3* __restrict w = p.w.data();
   const double* __restrict radius = p.radius.data();
-  HotPair* __restrict hot = hot_.data();
-  PairContact* __restrict pairs = pairs_.data();
-  const PairConstants* __restrict kinds = pairKinds_.data();
   PairForce* __restrict slots = slots_.data();
   unsigned char* __restrict touch = touching_.data();
 
@@ -506,16 +627,13 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   auto pairTask = [&](int c) {
     const std::size_t begin = static_cast<std::size_t>(c) * kPairChunk;
     const std::size_t end = std::min(pairCount, begin + kPairChunk);
-    WallSums& sums = chunkSums_[static_cast<std::size_t>(c)];
-    for (std::size_t k = begin; k < end; ++k) {
-      Vec3 fi, nxf;
-      const bool touching = pairForce<N, F>(x, v, w, radius, hot, pairs, kinds, k, t, sums, fi, nxf);
-      touch[k] = touching;
-      if (touching) {
-        slots[k].f = fi;
-        if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
-      }
-    }
+    auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf) {
+      touch[k] = 1;
+      slots[k].f = fi;
+      if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
+    };
+    auto skip = [&](std::size_t k) { touch[k] = 0; };
+    pairRange<N, F>(begin, end, t, chunkSums_[static_cast<std::size_t>(c)], emit, skip);
   };
   pool_->run(static_cast<int>(pairChunks), pairTask);
 

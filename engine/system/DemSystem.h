@@ -189,14 +189,15 @@ private:
     bool touching; // mirrors pairs_[k].h.touching
   };
   std::vector<HotPair> hot_;
-  // Pair k: false if not touching (released if it was), else its force on i and n x F_t. Raw restrict
-  // views, so the compiler keeps the particle loads apart from the history stores.
-  template <NormalLaw N, FrictionModel F>
-  [[gnu::always_inline]] bool pairForce(const Vec3* __restrict x, const Vec3* __restrict v,
-                                        const Vec3* __restrict w, const double* __restrict radius,
-                                        HotPair* __restrict hot, PairContact* __restrict pairs,
-                                        const PairConstants* __restrict kinds, std::size_t k, double t,
-                                        WallSums& sums, Vec3& fi, Vec3& nxf);
+  // Candidate pairs [begin, end) in order: a pair that stopped touching is released and passed to skip(k);
+  // the touching ones are evaluated lanes::kLanes at a time (pairLanes) and passed in pair order to
+  // emit(k, force on i, n x F_t). The serial and the threaded loop call it on the same fixed chunks, so the
+  // groups, and with them every number, are the same whatever the thread count.
+  template <NormalLaw N, FrictionModel F, class Emit, class Skip>
+  void pairRange(std::size_t begin, std::size_t end, double t, WallSums& sums, Emit& emit, Skip& skip);
+  struct LaneGroup; // up to lanes::kLanes touching pairs (DemSystem.cpp)
+  template <NormalLaw N, FrictionModel F, class Emit>
+  void pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit);
   std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
   std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
