@@ -1,7 +1,9 @@
 // Whole-point benchmark of the paper's validation case (scenarios/baseline.yaml): wall time, steps, us per
 // step, ns per particle-step and per contact evaluation; median of 5 runs, for `dt: auto` and for a fixed
-// dt = 1e-6 s; then analytic against mesh walls. The settled bed is prepared once and excluded from the
-// timings (a sweep reuses it too).
+// dt = 1e-6 s; then analytic against mesh walls; then the scene of the LIGGGHTS comparison
+// (bench/peers/liggghts/baseline_liggghts.yaml: liggghts-hertz with its history friction) at its three
+// points, interleaved. The settled bed is prepared once and excluded from the timings (a sweep reuses it
+// too).
 //
 //   build/bench/bench_baseline [runs]
 #include "scenarios/BedPreparation.h"
@@ -73,6 +75,42 @@ void wallsRatio(int runs) {
               median(a), median(b), median(b) / median(a), runs, etaA, etaB);
 }
 
+// The LIGGGHTS comparison's scene (liggghts-hertz, history friction) at the three points of
+// bench/peers/liggghts/run.sh, from one settled bed (seed 1), the points interleaved run by run. pdamp's side
+// of the comparison is this whole point (the CLI adds start-up and the results file).
+void peerScene(int runs) {
+  const std::string file = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
+  struct Point {
+    const char* f;
+    const char* gamma;
+    std::vector<double> us;
+    PointResult last;
+  };
+  std::vector<Point> points = {{"40", "1", {}, {}}, {"60", "15", {}, {}}, {"100", "10", {}, {}}};
+  const Scenario first = loadScenarioFile(file, {});
+  const ModelSetup m = makeModelSetup(first);
+  const PreparedBed bed = prepareBed(first, m);
+  for (int k = 0; k < runs; ++k) {
+    for (Point& p : points) {
+      const Scenario s = loadScenarioFile(
+          file, {std::string("excitation.frequency_hz=") + p.f, std::string("excitation.gamma=") + p.gamma});
+      const auto t0 = std::chrono::steady_clock::now();
+      p.last = simulatePoint(s, m, bed.state, s.excitation);
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      p.us.push_back(1e6 * w / static_cast<double>(p.last.steps));
+    }
+  }
+  for (const Point& p : points)
+    std::printf(
+        "peer       %3s Hz, Gamma %2s: liggghts-hertz + history, %ld steps, %.1f contact evaluations per "
+        "step: %.3f us/step, %.1f ns/contact (median of %d interleaved runs)\n",
+        p.f, p.gamma, p.last.steps,
+        static_cast<double>(p.last.contactEvaluations) / static_cast<double>(p.last.steps), median(p.us),
+        1e3 * median(p.us) * static_cast<double>(p.last.steps) /
+            static_cast<double>(p.last.contactEvaluations),
+        runs);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -80,5 +118,6 @@ int main(int argc, char** argv) {
   benchmark("dt auto", {}, runs);
   benchmark("dt 1e-6", {"simulation.dt=1e-6"}, runs);
   wallsRatio(runs);
+  peerScene(runs);
   return 0;
 }
