@@ -13,8 +13,8 @@
 # impact FEA. The shipped tables are for r = 5 mm; at 2.5 mm the strain rates double and e is somewhat higher
 # (docs/fea.md, "Other radii"); `pdamp cor --radius 0.0025 ...` computes tables for 2.5 mm.
 # Run time here: the fill takes under a minute; the 108 points need 5.16e7 steps in all (dt = t_c/20 ...
-# t_c/57, 23 dbar/e for the e(v) tables' damping; 2.1e7 of them at 40 Hz): 35.7 min of CPU, 41.9 min of wall
-# time on two threads of this shared 2-core machine (docs/maps.md).
+# t_c/57, 23 dbar/e for the e(v) tables' damping; 2.1e7 of them at 40 Hz): 28.1 min of CPU, 14.6 min of wall
+# time on both threads of a quiet 2-core machine (docs/maps.md).
 name: fig07-550-spheres
 container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}
 particles: [{count: 550, radius: 0.0025, material: S235}]
