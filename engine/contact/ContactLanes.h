@@ -59,15 +59,12 @@ inline Vec cross(const Vec& a, const Vec& b) {
 
 // detail::expSmallPositive, lane by lane (the table read is one load per lane).
 inline Real expSmallPositive(Real y) {
-  constexpr double kShift = 0x1.8p52;
-  constexpr double kInvLn2By64 = 0x1.71547652b82fep+6;
-  constexpr double kLn2By64Hi = 0x1.62e42fef00000p-7;
-  constexpr double kLn2By64Lo = 0x1.473de6af278edp-40;
-  const Real kd = y * kInvLn2By64 + kShift;
+  using namespace detail; // the constants and the polynomial of the scalar version
+  const Real kd = y * kInvLn2By64 + kExpShift;
   const Bits n = std::bit_cast<Bits>(kd) & 0xffffffffu;
-  const Real kn = kd - kShift;
+  const Real kn = kd - kExpShift;
   const Real r = (y - kn * kLn2By64Hi) - kn * kLn2By64Lo;
-  const Real poly = r + r * r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
+  const Real poly = expMinus1Poly(r);
   Real head, tail;
   for (int l = 0; l < kLanes; ++l) {
     const detail::Exp2Entry& e = detail::kExp2By64[n[l] & 63u];

@@ -86,16 +86,22 @@ inline constexpr Exp2Entry kExp2By64[64] = {
 // polynomial (truncation < 4e-17 relative). ln2/64 is split Cody-Waite style (hi has 33 significant bits,
 // so n hi is exact for n < 2^20) and round(y 64/ln2) comes from the 1.5 2^52 shifter, both exact in IEEE
 // double with round-to-nearest: the result is within about 0.5 ulp and deterministic on every x86-64.
+// The constants and the polynomial are shared with the vector-lane copy (engine/contact/ContactLanes.h).
+inline constexpr double kExpShift = 0x1.8p52;
+inline constexpr double kInvLn2By64 = 0x1.71547652b82fep+6;
+inline constexpr double kLn2By64Hi = 0x1.62e42fef00000p-7;
+inline constexpr double kLn2By64Lo = 0x1.473de6af278edp-40;
+// e^r - 1 for |r| <= ln2/128, for double and for a vector of doubles.
+template <class T> inline T expMinus1Poly(T r) {
+  return r + r * r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
+}
+
 inline double expSmallPositive(double y) {
-  constexpr double kShift = 0x1.8p52;
-  constexpr double kInvLn2By64 = 0x1.71547652b82fep+6;
-  constexpr double kLn2By64Hi = 0x1.62e42fef00000p-7;
-  constexpr double kLn2By64Lo = 0x1.473de6af278edp-40;
-  const double kd = y * kInvLn2By64 + kShift;
+  const double kd = y * kInvLn2By64 + kExpShift;
   const std::uint64_t n = std::bit_cast<std::uint64_t>(kd) & 0xffffffffu; // round(y 64/ln2) >= 0
-  const double kn = kd - kShift;
+  const double kn = kd - kExpShift;
   const double r = (y - kn * kLn2By64Hi) - kn * kLn2By64Lo;
-  const double poly = r + r * r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
+  const double poly = expMinus1Poly(r);
   // e^r 2^(j/64) from the head and tail, then 2^m (n >> 6 <= 57), exact as a power-of-two multiply.
   const Exp2Entry& e = kExp2By64[n & 63u];
   const double pow2m = std::bit_cast<double>(((n >> 6) + 1023u) << 52);
