@@ -633,7 +633,12 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
     };
     auto skip = [&](std::size_t k) { touch[k] = 0; };
-    pairRange<N, F>(begin, end, t, chunkSums_[static_cast<std::size_t>(c)], emit, skip);
+    // Summed on the stack and stored once: neighbouring chunks' sums share cache lines, and the threads run
+    // neighbouring chunks at the same time (writing chunkSums_ per contact made the threaded loop slower
+    // than the serial one).
+    WallSums sums;
+    pairRange<N, F>(begin, end, t, sums, emit, skip);
+    chunkSums_[static_cast<std::size_t>(c)] = sums;
   };
   pool_->run(static_cast<int>(pairChunks), pairTask);
 
@@ -664,7 +669,11 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       force[i] = f;
       if constexpr (F != FrictionModel::None) torque[i] = tq;
     }
-    if (!mesh) analyticWalls<N, F>(t, begin, end, chunkSums_[pairChunks + static_cast<std::size_t>(c)]);
+    if (!mesh) {
+      WallSums sums; // as in pairTask
+      analyticWalls<N, F>(t, begin, end, sums);
+      chunkSums_[pairChunks + static_cast<std::size_t>(c)] = sums;
+    }
   };
   pool_->run(static_cast<int>(particleChunks), particleTask);
   for (const WallSums& s : chunkSums_) add(total, s);
