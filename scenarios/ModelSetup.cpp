@@ -151,6 +151,10 @@ ModelSetup makeModelSetup(const Scenario& s) {
   m.settings.friction = frictionOf(s.contact.friction.model);
   m.settings.mu = s.contact.friction.mu;
   m.settings.tau = s.contact.friction.tau;
+  // mu = 0 leaves every friction law without a force (their caps are mu |F_N|), so the torques vanish and
+  // the spins stay zero: the run needs neither the friction nor the rotation.
+  const bool frictionless = m.settings.mu == 0.0 && m.settings.friction != FrictionModel::None;
+  if (frictionless) m.settings.friction = FrictionModel::None;
   m.settings.integrator = s.simulation.integrator == IntegratorKind::VelocityVerlet
                               ? IntegratorChoice::VelocityVerlet
                               : IntegratorChoice::Gear5;
@@ -194,7 +198,9 @@ ModelSetup makeModelSetup(const Scenario& s) {
   for (const auto& line : restitutionLines) m.choices.push_back(line);
   switch (m.settings.friction) {
   case FrictionModel::None:
-    m.choices.emplace_back("friction: none, so rotation is not integrated");
+    m.choices.emplace_back(frictionless
+                               ? "friction: mu = 0, so no friction force and rotation is not integrated"
+                               : "friction: none, so rotation is not integrated");
     break;
   case FrictionModel::Sliding:
     std::snprintf(buf, sizeof buf,
