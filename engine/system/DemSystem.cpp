@@ -393,6 +393,15 @@ struct DemSystem::LaneGroup {
   double dist2[lanes::kLanes];
 };
 
+struct DemSystem::WallGroup {
+  int count = 0;
+  std::size_t i[lanes::kLanes];
+  int wall[lanes::kLanes];
+  ContactHistory* c[lanes::kLanes];
+  Vec3 n[lanes::kLanes]; // inward wall normal
+  double overlap[lanes::kLanes];
+};
+
 template <NormalLaw N, FrictionModel F, class Emit, class Skip>
 void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums& sums, Emit& emit,
                           Skip& skip) {
@@ -422,6 +431,58 @@ void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums
     }
   }
   if (g.count > 0) pairLanes<N, F>(g, t, sums, emit);
+}
+
+// Normal law N in lanes (NormalLaws.h, GonthierLaw.h): the force, its dissipated power and, for Gonthier,
+// which lanes had their damping capped.
+template <NormalLaw N>
+void DemSystem::normalLanes(const lanes::Real& lawK, const lanes::Real& lawDamping,
+                            const lanes::Real& overlap, const lanes::Real& overlapRate,
+                            const lanes::Real& damping, const lanes::Real& maxDamping, lanes::Real& fn,
+                            lanes::Real& normalPower, lanes::Mask& capped) {
+  using lanes::Real;
+  if constexpr (N == NormalLaw::Gonthier) {
+    const Real elastic = lawK * overlap * lanes::sqrt(overlap);
+    Real c = elastic * damping;
+    capped = c > maxDamping;
+    c = lanes::select(capped, maxDamping, c);
+    fn = elastic + c * overlapRate;
+    fn = lanes::select(fn < 0.0, lanes::splat(0.0), fn);
+    normalPower = (fn - elastic) * overlapRate;
+  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
+    const Real root = lanes::sqrt(overlap);
+    const Real elastic = lawK * overlap * root;
+    const Real viscous = lawDamping * lanes::sqrt(root) * overlapRate;
+    fn = elastic + viscous;
+    normalPower = viscous * overlapRate;
+  } else {
+    const Real elastic = lawK * overlap;
+    const Real viscous = lawDamping * overlapRate;
+    fn = elastic + viscous;
+    normalPower = viscous * overlapRate;
+  }
+}
+
+// Sliding friction (FrictionLaws.h, slidingFriction) in lanes: adds F_t to f, sets n x F_t and the power.
+void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
+                             const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
+                             lanes::Real& frictionPower) const {
+  using lanes::Real;
+  const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
+  const Real speed2 = lanes::dot(vt, vt);
+  const lanes::Mask none = (speed2 < 1e-28) | (fn <= 0.0);
+  const Real speed = lanes::sqrt(speed2);
+  const Real muFn = settings_.mu * fn;
+  const Real tauEff =
+      lanes::select(settings_.tau * muFn > frictionCap, frictionCap / muFn, lanes::splat(settings_.tau));
+  const Real magnitude = muFn * lanes::tanh(tauEff * speed);
+  frictionPower = lanes::select(none, lanes::splat(0.0), magnitude * speed);
+  const Real scale = -magnitude / speed;
+  const lanes::Vec ft = {lanes::select(none, lanes::splat(0.0), scale * vt.x),
+                         lanes::select(none, lanes::splat(0.0), scale * vt.y),
+                         lanes::select(none, lanes::splat(0.0), scale * vt.z)};
+  f = f + ft;
+  nxf = lanes::cross(nrm, ft); // the torque on a sphere is -r n x F_t (physics-reference 3.1)
 }
 
 // The contact forces of one group: geometry, normal law and sliding friction in lanes (ContactLanes.h), the
@@ -488,52 +549,17 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     maxDamping[l] = c.maxDamping;
   }
 
-  // Normal law (NormalLaws.h, GonthierLaw.h).
   Real fn, normalPower;
   lanes::Mask capped{};
-  if constexpr (N == NormalLaw::Gonthier) {
-    const Real elastic = lawK * overlap * lanes::sqrt(overlap);
-    Real c = elastic * damping;
-    capped = c > maxDamping;
-    c = lanes::select(capped, maxDamping, c);
-    fn = elastic + c * overlapRate;
-    fn = lanes::select(fn < 0.0, lanes::splat(0.0), fn);
-    normalPower = (fn - elastic) * overlapRate;
-  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
-    const Real root = lanes::sqrt(overlap);
-    const Real elastic = lawK * overlap * root;
-    const Real viscous = lawDamping * lanes::sqrt(root) * overlapRate;
-    fn = elastic + viscous;
-    normalPower = viscous * overlapRate;
-  } else {
-    const Real elastic = lawK * overlap;
-    const Real viscous = lawDamping * overlapRate;
-    fn = elastic + viscous;
-    normalPower = viscous * overlapRate;
-  }
+  normalLanes<N>(lawK, lawDamping, overlap, overlapRate, damping, maxDamping, fn, normalPower, capped);
   lanes::Vec f = fn * nrm, nxf{};
 
-  // Sliding friction (FrictionLaws.h, slidingFriction) in lanes.
   Real frictionPower{};
   if constexpr (F == FrictionModel::Sliding) {
     if (settings_.mu > 0.0) {
       Real frictionCap;
       for (int l = 0; l < kLanes; ++l) frictionCap[l] = pairs[g.k[l]].frictionCap;
-      const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
-      const Real speed2 = lanes::dot(vt, vt);
-      const lanes::Mask none = (speed2 < 1e-28) | (fn <= 0.0);
-      const Real speed = lanes::sqrt(speed2);
-      const Real muFn = settings_.mu * fn;
-      const Real tauEff =
-          lanes::select(settings_.tau * muFn > frictionCap, frictionCap / muFn, lanes::splat(settings_.tau));
-      const Real magnitude = muFn * lanes::tanh(tauEff * speed);
-      frictionPower = lanes::select(none, lanes::splat(0.0), magnitude * speed);
-      const Real scale = -magnitude / speed;
-      const lanes::Vec ft = {lanes::select(none, lanes::splat(0.0), scale * vt.x),
-                             lanes::select(none, lanes::splat(0.0), scale * vt.y),
-                             lanes::select(none, lanes::splat(0.0), scale * vt.z)};
-      f = f + ft;
-      nxf = lanes::cross(nrm, ft); // both torques are -r n x F_t (physics-reference 3.1)
+      slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
     }
   }
 
@@ -751,10 +777,10 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
   constexpr int kWalls = Walls::kWallCount;
   static_assert(kWalls <= ContainerWalls::kMaxAnalyticWalls);
   const Vec3 c0 = wallOrigin_;
-  const Vec3 vWall = wallVelocity_;
   const Vec3* __restrict x = particles_.x.data();
   const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
+  WallGroup g;
   for (std::size_t i = begin; i < end; ++i) {
     const Vec3 pos = x[i] - c0;
     double overlaps[kWalls];
@@ -770,11 +796,112 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
       todo &= todo - 1;
       ContactHistory& c = wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(wi)];
       if (((touching >> wi) & 1u) == 0) { // touched last step, released now
+        // A spring's release adds to the friction power: evaluate the contacts before it first, so that
+        // the sum keeps the contacts' order.
+        if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) {
+          if (g.count > 0) {
+            wallLanes<N, F>(g, t, sums);
+            g.count = 0;
+          }
+        }
         release<F>(c, sums.frictionPower);
         continue;
       }
-      wallContact<N, F>(i, c, walls.normal(wi), overlaps[wi], vWall, t, wi, sums);
+      g.i[g.count] = i;
+      g.wall[g.count] = wi;
+      g.c[g.count] = &c;
+      g.n[g.count] = walls.normal(wi);
+      g.overlap[g.count] = overlaps[wi];
+      if (++g.count == lanes::kLanes) {
+        wallLanes<N, F>(g, t, sums);
+        g.count = 0;
+      }
     } while (todo != 0);
+  }
+  if (g.count > 0) wallLanes<N, F>(g, t, sums);
+}
+
+// The analytic-wall contacts of one group, as wallContact does them one at a time: the velocities, the normal
+// law and the sliding friction in lanes, the overlap guard, the approach speeds and the spring laws lane by
+// lane, and the sums in the group's order (the contacts' order). Unused lanes repeat lane 0 and are
+// discarded.
+template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, double t, WallSums& sums) {
+  using lanes::kLanes;
+  using lanes::Real;
+  ParticleSet& p = particles_;
+  const int count = g.count;
+  for (int l = count; l < kLanes; ++l) {
+    g.i[l] = g.i[0];
+    g.wall[l] = g.wall[0];
+    g.c[l] = g.c[0];
+    g.n[l] = g.n[0];
+    g.overlap[l] = g.overlap[0];
+  }
+  lanes::Vec nrm, vRel;
+  Real overlap, radius;
+  for (int l = 0; l < kLanes; ++l) {
+    const std::size_t i = g.i[l];
+    nrm.x[l] = g.n[l].x();
+    nrm.y[l] = g.n[l].y();
+    nrm.z[l] = g.n[l].z();
+    overlap[l] = g.overlap[l];
+    radius[l] = p.radius[i];
+    Vec3 v = p.v[i] - wallVelocity_;
+    if constexpr (F != FrictionModel::None) v -= p.radius[i] * p.w[i].cross(g.n[l]);
+    vRel.x[l] = v.x();
+    vRel.y[l] = v.y();
+    vRel.z[l] = v.z();
+  }
+  const Real overlapRate = -lanes::dot(vRel, nrm);
+
+  Real lawK, lawDamping, damping, maxDamping;
+  for (int l = 0; l < kLanes; ++l) {
+    const std::size_t i = g.i[l];
+    ContactHistory& c = *g.c[l];
+    if (l < count) {
+      if (overlap[l] > settings_.maxOverlapRatio * radius[l])
+        overlapFailure(overlap[l], radius[l], static_cast<int>(i), -1 - g.wall[l], t);
+      if (!c.touching || overlapRate[l] > c.approachSpeed)
+        updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
+    }
+    lawK[l] = wallLaw_[i].k;
+    lawDamping[l] = wallLaw_[i].damping;
+    damping[l] = c.damping;
+    maxDamping[l] = wallMaxDamping_[i];
+  }
+
+  Real fn, normalPower;
+  lanes::Mask capped{};
+  normalLanes<N>(lawK, lawDamping, overlap, overlapRate, damping, maxDamping, fn, normalPower, capped);
+  lanes::Vec f = fn * nrm, nxf{};
+
+  Real frictionPower{};
+  if constexpr (F == FrictionModel::Sliding) {
+    if (settings_.mu > 0.0) {
+      Real frictionCap;
+      for (int l = 0; l < kLanes; ++l) frictionCap[l] = wallFrictionCap_[g.i[l]];
+      slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
+    }
+  }
+
+  for (int l = 0; l < count; ++l) {
+    const std::size_t i = g.i[l];
+    ++sums.evaluations;
+    if constexpr (N == NormalLaw::Gonthier) sums.caps += capped[l] != 0;
+    sums.normalPower += normalPower[l];
+    Vec3 fi(f.x[l], f.y[l], f.z[l]);
+    if constexpr (F == FrictionModel::Sliding) {
+      sums.frictionPower += frictionPower[l];
+      p.torque[i] -= radius[l] * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
+    } else if constexpr (F != FrictionModel::None) { // the spring laws, one contact at a time
+      const Vec3 ft = tangentialForce<F>(*g.c[l], g.n[l], Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), fn[l],
+                                         overlap[l], wallKt_[i], wallMt_[i], wallFrictionCap_[i],
+                                         wallLaw_[i].tangentialDamping, sums.frictionPower);
+      fi += ft;
+      p.torque[i] -= radius[l] * g.n[l].cross(ft);
+    }
+    p.force[i] += fi;
+    sums.bed += fi;
   }
 }
 

@@ -6,6 +6,7 @@
 // The law combination is chosen once (a template per normal law, friction model and wall kind), never per
 // contact.
 #include "engine/collision/ContainerWalls.h"
+#include "engine/contact/ContactLanes.h"
 #include "engine/contact/FrictionLaws.h"
 #include "engine/contact/NormalLaws.h"
 #include "engine/integrator/Integrator.h"
@@ -198,6 +199,16 @@ private:
   struct LaneGroup; // up to lanes::kLanes touching pairs (DemSystem.cpp)
   template <NormalLaw N, FrictionModel F, class Emit>
   void pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit);
+  struct WallGroup; // up to lanes::kLanes analytic-wall contacts (DemSystem.cpp)
+  template <NormalLaw N, FrictionModel F> void wallLanes(WallGroup& g, double t, WallSums& sums);
+  template <NormalLaw N>
+  static void normalLanes(const lanes::Real& lawK, const lanes::Real& lawDamping, const lanes::Real& overlap,
+                          const lanes::Real& overlapRate, const lanes::Real& damping,
+                          const lanes::Real& maxDamping, lanes::Real& fn, lanes::Real& normalPower,
+                          lanes::Mask& capped);
+  void slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
+                    const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
+                    lanes::Real& frictionPower) const;
   std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
   std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
