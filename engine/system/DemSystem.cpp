@@ -485,6 +485,54 @@ void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, cons
   nxf = lanes::cross(nrm, ft); // the torque on a sphere is -r n x F_t (physics-reference 3.1)
 }
 
+// LIGGGHTS' tangential history model (HistoryFriction.h, historyFriction) in lanes: each lane's spring is
+// read from and written back to springs[l] (lanes below `count` only); adds F_t to f, sets n x F_t and the
+// power. Both branches of the Coulomb test are computed and one kept.
+void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes], int count, const lanes::Vec& vRel,
+                             const lanes::Vec& nrm, const lanes::Real& fn, const lanes::Real& overlap,
+                             const lanes::Real& ktCoeff, const lanes::Real& historyDamping, lanes::Vec& f,
+                             lanes::Vec& nxf, lanes::Real& frictionPower) const {
+  using lanes::kLanes;
+  using lanes::Real;
+  const double dt = settings_.dt;
+  const Real root = lanes::sqrt(overlap);
+  const Real kt = ktCoeff * root;
+  const Real gammat = historyDamping * lanes::sqrt(root);
+  const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
+  lanes::Vec xi;
+  Real oldEnergy;
+  for (int l = 0; l < kLanes; ++l) {
+    const SpringState& sp = *springs[l];
+    xi.x[l] = sp.xi.x();
+    xi.y[l] = sp.xi.y();
+    xi.z[l] = sp.xi.z();
+    oldEnergy[l] = sp.energy;
+  }
+  xi = xi + lanes::splat(dt) * vt;
+  xi = xi - lanes::dot(xi, nrm) * nrm;
+  const lanes::Vec spring = (-kt) * xi; // -kt xi, as the scalar law's -kt * xi
+  const Real springForce = kt * lanes::sqrt(lanes::dot(xi, xi));
+  const Real limit = settings_.mu * lanes::abs(fn);
+  const lanes::Mask slides = springForce > limit;
+  const Real shrink = limit / springForce;
+  const lanes::Vec slid = shrink * spring;
+  const Real back = -1.0 / kt;
+  const lanes::Vec stuck = spring - gammat * vt;
+  const lanes::Vec ft = {lanes::select(slides, slid.x, stuck.x), lanes::select(slides, slid.y, stuck.y),
+                         lanes::select(slides, slid.z, stuck.z)};
+  xi = {lanes::select(slides, back * slid.x, xi.x), lanes::select(slides, back * slid.y, xi.y),
+        lanes::select(slides, back * slid.z, xi.z)};
+  const Real energy = lanes::select(kt > 0.0, 0.5 * kt * lanes::dot(xi, xi), lanes::splat(0.0));
+  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) / dt;
+  for (int l = 0; l < count; ++l) {
+    SpringState& sp = *springs[l];
+    sp.xi = Vec3(xi.x[l], xi.y[l], xi.z[l]);
+    sp.energy = energy[l];
+  }
+  f = f + ft;
+  nxf = lanes::cross(nrm, ft);
+}
+
 // The contact forces of one group: geometry, normal law and sliding friction in lanes (ContactLanes.h), the
 // rare history updates, the spring laws and the sums lane by lane in pair order. Unused lanes repeat lane 0
 // and are discarded.
@@ -561,6 +609,16 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
       for (int l = 0; l < kLanes; ++l) frictionCap[l] = pairs[g.k[l]].frictionCap;
       slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
     }
+  } else if constexpr (F == FrictionModel::History) {
+    SpringState* springs[kLanes];
+    Real ktCoeff, historyDamping;
+    for (int l = 0; l < kLanes; ++l) {
+      PairContact& c = pairs[g.k[l]];
+      springs[l] = &c.h.spring;
+      ktCoeff[l] = kinds[c.kind].ktCoeff;
+      historyDamping[l] = kinds[c.kind].law.tangentialDamping;
+    }
+    historyLanes(springs, count, vRel, nrm, fn, overlap, ktCoeff, historyDamping, f, nxf, frictionPower);
   }
 
   for (int l = 0; l < count; ++l) {
@@ -569,9 +627,9 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     sums.normalPower += normalPower[l];
     Vec3 fi(f.x[l], f.y[l], f.z[l]);
     Vec3 torque(nxf.x[l], nxf.y[l], nxf.z[l]);
-    if constexpr (F == FrictionModel::Sliding) {
+    if constexpr (F == FrictionModel::Sliding || F == FrictionModel::History) {
       sums.frictionPower += frictionPower[l];
-    } else if constexpr (F != FrictionModel::None) { // the spring laws, one contact at a time
+    } else if constexpr (F == FrictionModel::Sticking) { // the spring law, one contact at a time
       PairContact& c = pairs[g.k[l]];
       const PairConstants& pc = kinds[c.kind];
       const Vec3 n(nrm.x[l], nrm.y[l], nrm.z[l]);
@@ -882,6 +940,15 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
       for (int l = 0; l < kLanes; ++l) frictionCap[l] = wallFrictionCap_[g.i[l]];
       slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
     }
+  } else if constexpr (F == FrictionModel::History) {
+    SpringState* springs[kLanes];
+    Real ktCoeff, historyDamping;
+    for (int l = 0; l < kLanes; ++l) {
+      springs[l] = &g.c[l]->spring;
+      ktCoeff[l] = wallKt_[g.i[l]];
+      historyDamping[l] = wallLaw_[g.i[l]].tangentialDamping;
+    }
+    historyLanes(springs, count, vRel, nrm, fn, overlap, ktCoeff, historyDamping, f, nxf, frictionPower);
   }
 
   for (int l = 0; l < count; ++l) {
@@ -890,10 +957,10 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     if constexpr (N == NormalLaw::Gonthier) sums.caps += capped[l] != 0;
     sums.normalPower += normalPower[l];
     Vec3 fi(f.x[l], f.y[l], f.z[l]);
-    if constexpr (F == FrictionModel::Sliding) {
+    if constexpr (F == FrictionModel::Sliding || F == FrictionModel::History) {
       sums.frictionPower += frictionPower[l];
       p.torque[i] -= radius[l] * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
-    } else if constexpr (F != FrictionModel::None) { // the spring laws, one contact at a time
+    } else if constexpr (F == FrictionModel::Sticking) { // the spring law, one contact at a time
       const Vec3 ft = tangentialForce<F>(*g.c[l], g.n[l], Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), fn[l],
                                          overlap[l], wallKt_[i], wallMt_[i], wallFrictionCap_[i],
                                          wallLaw_[i].tangentialDamping, sums.frictionPower);

@@ -206,6 +206,10 @@ private:
                           const lanes::Real& overlapRate, const lanes::Real& damping,
                           const lanes::Real& maxDamping, lanes::Real& fn, lanes::Real& normalPower,
                           lanes::Mask& capped);
+  void historyLanes(SpringState* const (&springs)[lanes::kLanes], int count, const lanes::Vec& vRel,
+                    const lanes::Vec& nrm, const lanes::Real& fn, const lanes::Real& overlap,
+                    const lanes::Real& ktCoeff, const lanes::Real& historyDamping, lanes::Vec& f,
+                    lanes::Vec& nxf, lanes::Real& frictionPower) const;
   void slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
                     const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
                     lanes::Real& frictionPower) const;
