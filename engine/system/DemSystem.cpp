@@ -244,7 +244,7 @@ constexpr double kCapNeighbours = 2.0;
 
 // The damping caps keep one contact's damping (the Gonthier dashpot, and friction in slow slip, where
 // c = tau mu F_N) inside Gear's stable range; a sphere held by z contacts sees their sum (in a packed bed z
-// is 6-10), so each contact's caps shrink by kCapNeighbours / z once z exceeds kCapNeighbours. Without it a
+// is 6-12), so each contact's caps shrink by kCapNeighbours / z once z exceeds kCapNeighbours. Without it a
 // resting 550-sphere bed shaken at 40 Hz, Gamma 1 gained 9 % of its dissipation at dt = t_c/20 and the run
 // was stopped. z counts the candidate pairs of the list (touching or within the skin) and the walls touched
 // at the rebuild: an upper bound of the contacts until the next rebuild, fixed between rebuilds and computed
