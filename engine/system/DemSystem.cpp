@@ -533,6 +533,25 @@ void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes], int c
   nxf = lanes::cross(nrm, ft);
 }
 
+// The laws of one group of contacts (pairs or walls) in lanes: the normal law, then the sliding or the
+// history friction (the sticking spring runs lane by lane in the callers).
+template <NormalLaw N, FrictionModel F>
+inline DemSystem::LaneForces DemSystem::laneForces(const LaneLaw& law, int count, const lanes::Vec& vRel,
+                                                   const lanes::Vec& nrm, const lanes::Real& overlap,
+                                                   const lanes::Real& overlapRate) const {
+  LaneForces r;
+  normalLanes<N>(law.k, law.damping, overlap, overlapRate, law.gonthierDamping, law.maxDamping, r.fn,
+                 r.normalPower, r.capped);
+  r.f = r.fn * nrm;
+  if constexpr (F == FrictionModel::Sliding) {
+    if (settings_.mu > 0.0) slidingLanes(vRel, nrm, r.fn, law.frictionCap, r.f, r.nxf, r.frictionPower);
+  } else if constexpr (F == FrictionModel::History) {
+    historyLanes(law.springs, count, vRel, nrm, r.fn, overlap, law.ktCoeff, law.historyDamping, r.f, r.nxf,
+                 r.frictionPower);
+  }
+  return r;
+}
+
 // The contact forces of one group: geometry, normal law and sliding friction in lanes (ContactLanes.h), the
 // rare history updates, the spring laws and the sums lane by lane in pair order. Unused lanes repeat lane 0
 // and are discarded.
@@ -579,7 +598,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
   // Per contact, in pair order: the overlap guard and the approach speed (Gonthier's damping, e(v)).
-  Real lawK, lawDamping, damping, maxDamping;
+  LaneLaw law;
   for (int l = 0; l < kLanes; ++l) {
     PairContact& c = pairs[g.k[l]];
     const PairConstants& pc = kinds[c.kind];
@@ -591,35 +610,21 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
                           table_.get(particles_.material[static_cast<std::size_t>(c.i)],
                                      particles_.material[static_cast<std::size_t>(c.j)]));
     }
-    lawK[l] = pc.law.k;
-    lawDamping[l] = pc.law.damping;
-    damping[l] = c.h.damping;
-    maxDamping[l] = c.maxDamping;
-  }
-
-  Real fn, normalPower;
-  lanes::Mask capped{};
-  normalLanes<N>(lawK, lawDamping, overlap, overlapRate, damping, maxDamping, fn, normalPower, capped);
-  lanes::Vec f = fn * nrm, nxf{};
-
-  Real frictionPower{};
-  if constexpr (F == FrictionModel::Sliding) {
-    if (settings_.mu > 0.0) {
-      Real frictionCap;
-      for (int l = 0; l < kLanes; ++l) frictionCap[l] = pairs[g.k[l]].frictionCap;
-      slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
+    law.k[l] = pc.law.k;
+    law.damping[l] = pc.law.damping;
+    law.gonthierDamping[l] = c.h.damping;
+    law.maxDamping[l] = c.maxDamping;
+    if constexpr (F == FrictionModel::Sliding) law.frictionCap[l] = c.frictionCap;
+    if constexpr (F == FrictionModel::History) {
+      law.ktCoeff[l] = pc.ktCoeff;
+      law.historyDamping[l] = pc.law.tangentialDamping;
+      law.springs[l] = &c.h.spring;
     }
-  } else if constexpr (F == FrictionModel::History) {
-    SpringState* springs[kLanes];
-    Real ktCoeff, historyDamping;
-    for (int l = 0; l < kLanes; ++l) {
-      PairContact& c = pairs[g.k[l]];
-      springs[l] = &c.h.spring;
-      ktCoeff[l] = kinds[c.kind].ktCoeff;
-      historyDamping[l] = kinds[c.kind].law.tangentialDamping;
-    }
-    historyLanes(springs, count, vRel, nrm, fn, overlap, ktCoeff, historyDamping, f, nxf, frictionPower);
   }
+  const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);
+  const Real &fn = lf.fn, &normalPower = lf.normalPower, &frictionPower = lf.frictionPower;
+  const lanes::Mask& capped = lf.capped;
+  const lanes::Vec &f = lf.f, &nxf = lf.nxf;
 
   for (int l = 0; l < count; ++l) {
     ++sums.evaluations;
@@ -912,7 +917,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
   }
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
-  Real lawK, lawDamping, damping, maxDamping;
+  LaneLaw law;
   for (int l = 0; l < kLanes; ++l) {
     const std::size_t i = g.i[l];
     ContactHistory& c = *g.c[l];
@@ -922,34 +927,21 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
       if (!c.touching || overlapRate[l] > c.approachSpeed)
         updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
     }
-    lawK[l] = wallLaw_[i].k;
-    lawDamping[l] = wallLaw_[i].damping;
-    damping[l] = c.damping;
-    maxDamping[l] = wallMaxDamping_[i];
-  }
-
-  Real fn, normalPower;
-  lanes::Mask capped{};
-  normalLanes<N>(lawK, lawDamping, overlap, overlapRate, damping, maxDamping, fn, normalPower, capped);
-  lanes::Vec f = fn * nrm, nxf{};
-
-  Real frictionPower{};
-  if constexpr (F == FrictionModel::Sliding) {
-    if (settings_.mu > 0.0) {
-      Real frictionCap;
-      for (int l = 0; l < kLanes; ++l) frictionCap[l] = wallFrictionCap_[g.i[l]];
-      slidingLanes(vRel, nrm, fn, frictionCap, f, nxf, frictionPower);
+    law.k[l] = wallLaw_[i].k;
+    law.damping[l] = wallLaw_[i].damping;
+    law.gonthierDamping[l] = c.damping;
+    law.maxDamping[l] = wallMaxDamping_[i];
+    if constexpr (F == FrictionModel::Sliding) law.frictionCap[l] = wallFrictionCap_[i];
+    if constexpr (F == FrictionModel::History) {
+      law.ktCoeff[l] = wallKt_[i];
+      law.historyDamping[l] = wallLaw_[i].tangentialDamping;
+      law.springs[l] = &c.spring;
     }
-  } else if constexpr (F == FrictionModel::History) {
-    SpringState* springs[kLanes];
-    Real ktCoeff, historyDamping;
-    for (int l = 0; l < kLanes; ++l) {
-      springs[l] = &g.c[l]->spring;
-      ktCoeff[l] = wallKt_[g.i[l]];
-      historyDamping[l] = wallLaw_[g.i[l]].tangentialDamping;
-    }
-    historyLanes(springs, count, vRel, nrm, fn, overlap, ktCoeff, historyDamping, f, nxf, frictionPower);
   }
+  const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);
+  const Real &fn = lf.fn, &normalPower = lf.normalPower, &frictionPower = lf.frictionPower;
+  const lanes::Mask& capped = lf.capped;
+  const lanes::Vec &f = lf.f, &nxf = lf.nxf;
 
   for (int l = 0; l < count; ++l) {
     const std::size_t i = g.i[l];

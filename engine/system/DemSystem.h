@@ -199,6 +199,21 @@ private:
   struct LaneGroup; // up to lanes::kLanes touching pairs (DemSystem.cpp)
   template <NormalLaw N, FrictionModel F, class Emit>
   void pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit);
+  // What the laws of one group of lanes read (a contact's constants and history, lane by lane), and what
+  // they give (the force on i, n x F_t, the powers, which lanes had Gonthier's damping capped).
+  struct LaneLaw { // the friction fields are filled only for the model that reads them
+    lanes::Real k, damping, gonthierDamping, maxDamping, frictionCap, ktCoeff, historyDamping;
+    SpringState* springs[lanes::kLanes];
+  };
+  struct LaneForces {
+    lanes::Real fn{}, normalPower{}, frictionPower{};
+    lanes::Mask capped{};
+    lanes::Vec f{}, nxf{};
+  };
+  template <NormalLaw N, FrictionModel F>
+  [[gnu::always_inline]] LaneForces laneForces(const LaneLaw& law, int count, const lanes::Vec& vRel,
+                                               const lanes::Vec& nrm, const lanes::Real& overlap,
+                                               const lanes::Real& overlapRate) const;
   struct WallGroup; // up to lanes::kLanes analytic-wall contacts (DemSystem.cpp)
   template <NormalLaw N, FrictionModel F> void wallLanes(WallGroup& g, double t, WallSums& sums);
   template <NormalLaw N>
