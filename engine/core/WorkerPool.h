@@ -39,8 +39,8 @@ public:
 private:
   using Trampoline = void (*)(void*, int);
   void runErased(int chunks, Trampoline fn, void* task);
-  void
-  work(int self); // the chunk loop of thread `self` (0: the caller), shared by the caller and the workers
+  // The chunk loop of thread `self` (0: the caller), shared by the caller and the workers.
+  void work(int self);
   void workerMain(int self);
   void runChunk(int c);
   int blockBegin(int block) const { return static_cast<int>(static_cast<long>(chunks_) * block / threads()); }

@@ -833,7 +833,8 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
 
 // Analytic walls (box compartments, cylinder): all overlaps of a particle without branches, then only the
 // walls touched now or last step, in increasing wall order. Most particles of a bed touch one wall, none
-// more than three, so a short bit loop replaces a data-dependent branch per wall.
+// more than three, so a short bit loop replaces a data-dependent branch per wall. The touching contacts are
+// collected in that order and evaluated kLanes at a time (wallLanes).
 template <NormalLaw N, FrictionModel F, class Walls>
 void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std::size_t end,
                                    WallSums& sums) {

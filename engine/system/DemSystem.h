@@ -149,7 +149,9 @@ private:
   template <NormalLaw N, FrictionModel F>
   void analyticWalls(double t, std::size_t begin, std::size_t end, WallSums& sums);
   template <NormalLaw N, FrictionModel F> void meshWallForces(double t, WallSums& sums);
-  // One particle-wall contact: normal force and friction on particle i (lab frame), history updated.
+  // One particle-wall contact: normal force and friction on particle i (lab frame), history updated. Used by
+  // the mesh walls, whose contacts are matched to their feature histories one particle at a time (one or two
+  // contacts, no group of lanes to fill); analytic walls go through wallLanes, the same arithmetic in lanes.
   template <NormalLaw N, FrictionModel F>
   [[gnu::always_inline]] void wallContact(std::size_t i, ContactHistory& c, const Vec3& nrm, double overlap,
                                           const Vec3& vWall, double t, int wall, WallSums& sums);
