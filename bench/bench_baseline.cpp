@@ -78,7 +78,7 @@ void wallsRatio(int runs) {
 // The LIGGGHTS comparison's scene (liggghts-hertz, history friction) at the three points of
 // bench/peers/liggghts/run.sh, from one settled bed (seed 1), the points interleaved run by run. pdamp's side
 // of the comparison is this whole point (the CLI adds start-up and the results file).
-void peerScene(int runs) {
+void peerScene(int runs, const std::string& only) {
   const std::string file = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
   struct Point {
     const char* f;
@@ -87,6 +87,7 @@ void peerScene(int runs) {
     PointResult last;
   };
   std::vector<Point> points = {{"40", "1", {}, {}}, {"60", "15", {}, {}}, {"100", "10", {}, {}}};
+  if (!only.empty()) std::erase_if(points, [&](const Point& p) { return only != p.f; });
   const Scenario first = loadScenarioFile(file, {});
   const ModelSetup m = makeModelSetup(first);
   const PreparedBed bed = prepareBed(first, m);
@@ -115,9 +116,14 @@ void peerScene(int runs) {
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  benchmark("dt auto", {}, runs);
-  benchmark("dt 1e-6", {"simulation.dt=1e-6"}, runs);
-  wallsRatio(runs);
-  peerScene(runs);
+  // "peer [F]" runs the LIGGGHTS scene alone, or its point at F Hz alone (for profiling it).
+  const bool peerOnly = argc > 2 && std::string(argv[2]) == "peer";
+  const std::string peerPoint = peerOnly && argc > 3 ? argv[3] : "";
+  if (!peerOnly) {
+    benchmark("dt auto", {}, runs);
+    benchmark("dt 1e-6", {"simulation.dt=1e-6"}, runs);
+    wallsRatio(runs);
+  }
+  peerScene(runs, peerPoint);
   return 0;
 }

@@ -90,11 +90,20 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   const long long stepsBefore = sys.stepCount();
   long long nextCrossing = 1; // half periods after the start of the window
   if (recorder) recorder->begin(sys, perPeriod, static_cast<long>(samples));
-  for (std::size_t k = 0; k < samples; ++k) {
-    sys.step();
+  std::size_t k = 0;
+  auto record = [&](const DemSystem& d) {
     // Force of the container on the bed along the excitation: positive along `direction`.
-    force[k] = sys.bedForce().dot(dir);
-    velocity[k] = motion.speed(sys.time());
+    force[k] = d.bedForce().dot(dir);
+    velocity[k] = d.containerSpeed();
+    ++k;
+  };
+  while (k < samples) {
+    // The steps up to the next snapshot run as one DemSystem::run (its fused corrector and predictor); a
+    // recorder reads the particles after every step.
+    const long long snapshotStep = (nextCrossing * perPeriod + 1) / 2; // the first with 2 done >= c P
+    const long long left = static_cast<long long>(samples - k);
+    const long long chunk = recorder ? 1 : std::clamp(snapshotStep - static_cast<long long>(k), 1LL, left);
+    sys.run(static_cast<long>(chunk), record);
     const long long done = sys.stepCount() - stepsBefore;
     if (2 * done >= nextCrossing * perPeriod) {
       snapshots.push_back(modeSnapshot(sys, nextCrossing));

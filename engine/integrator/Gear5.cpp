@@ -102,6 +102,50 @@ void correctRotation(std::size_t m, const double* __restrict scale, const double
     z4[k] += kZ4 * delta;
   }
 }
+// correctTranslation and then predictTranslation on each component, with their expressions: the corrected
+// values stay in registers instead of going through memory, and the corrector's v is not stored since the
+// predictor overwrites it.
+void correctPredictTranslation(std::size_t m, double invDt, const double* __restrict scale,
+                               const double* __restrict f, double* __restrict x, double* __restrict v,
+                               double* __restrict y1, double* __restrict y2, double* __restrict y3,
+                               double* __restrict y4, double* __restrict y5) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const double delta = scale[k] * f[k] - y2[k];
+    const double a0 = x[k] + kC0 * delta;
+    const double a1 = y1[k] + kC1 * delta;
+    const double a2 = y2[k] + delta;
+    const double a3 = y3[k] + kC3 * delta;
+    const double a4 = y4[k] + kC4 * delta;
+    const double a5 = y5[k] + kC5 * delta;
+    x[k] = a0 + (a1 + a2 + a3 + a4 + a5);
+    const double b1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
+    y1[k] = b1;
+    y2[k] = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
+    y3[k] = a3 + 4.0 * a4 + 10.0 * a5;
+    y4[k] = a4 + 5.0 * a5;
+    y5[k] = a5;
+    v[k] = invDt * b1;
+  }
+}
+
+// correctRotation and then predictRotation, likewise.
+void correctPredictRotation(std::size_t m, const double* __restrict scale, const double* __restrict torque,
+                            double* __restrict w, double* __restrict z1, double* __restrict z2,
+                            double* __restrict z3, double* __restrict z4) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const double delta = scale[k] * torque[k] - z1[k];
+    const double a0 = w[k] + kZ0 * delta;
+    const double a1 = z1[k] + delta;
+    const double a2 = z2[k] + kZ2 * delta;
+    const double a3 = z3[k] + kZ3 * delta;
+    const double a4 = z4[k] + kZ4 * delta;
+    w[k] = a0 + (a1 + a2 + a3 + a4);
+    z1[k] = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4;
+    z2[k] = a2 + 3.0 * a3 + 6.0 * a4;
+    z3[k] = a3 + 4.0 * a4;
+    z4[k] = a4;
+  }
+}
 } // namespace
 
 void Gear5::updateScales(const ParticleSet& p) {
@@ -158,6 +202,22 @@ void Gear5::correct(ParticleSet& p) {
   forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
     correctTranslation(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o, y5 + o);
     if (rotation) correctRotation(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
+  });
+}
+
+void Gear5::correctAndPredict(ParticleSet& p) {
+  const std::size_t m = 3 * p.size();
+  double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
+  const double *f = flat(p.force), *tq = flat(p.torque);
+  double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
+  double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
+  const double *as = accelScale_.data(), *ss = spinScale_.data();
+  const double invDt = 1.0 / dt_;
+  const bool rotation = rotation_;
+  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
+    correctPredictTranslation(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o,
+                              y5 + o);
+    if (rotation) correctPredictRotation(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
   });
 }
 

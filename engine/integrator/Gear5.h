@@ -16,6 +16,7 @@ public:
   void initialize(ParticleSet& p, double dt, bool rotation) override;
   void predict(ParticleSet& p) override;
   void correct(ParticleSet& p) override;
+  void correctAndPredict(ParticleSet& p) override;
   void setTimeStep(double dt) override;
   double timeStep() const override { return dt_; }
   std::string name() const override { return "gear5"; }

@@ -18,6 +18,14 @@ public:
   virtual void initialize(ParticleSet& p, double dt, bool rotation) = 0;
   virtual void predict(ParticleSet& p) = 0;
   virtual void correct(ParticleSet& p) = 0;
+  // correct(p) and then the next step's predict(p), with exactly their arithmetic. Gear5 does both in one
+  // pass over its arrays, which halves the integrator's memory traffic of a step (at 10^5 spheres its
+  // arrays are streamed from memory). The corrected state is not left in p: only for steps that nobody
+  // looks at in between (DemSystem::run).
+  virtual void correctAndPredict(ParticleSet& p) {
+    correct(p);
+    predict(p);
+  }
   // Changes the step, keeping the integrator's history consistent.
   virtual void setTimeStep(double dt) = 0;
   virtual double timeStep() const = 0;

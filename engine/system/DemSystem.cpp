@@ -14,6 +14,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -161,13 +162,20 @@ long DemSystem::meshQueries() const {
 }
 
 void DemSystem::step() {
-  const double tNext = time_ + settings_.dt;
   integrator_->predict(particles_);
+  advance(false);
+}
+
+void DemSystem::advance(bool predictNext) {
+  const double tNext = time_ + settings_.dt;
   computeForcesDispatch(tNext);
-  integrator_->correct(particles_);
+  if (predictNext)
+    integrator_->correctAndPredict(particles_);
+  else
+    integrator_->correct(particles_);
   time_ = tNext;
   ++steps_;
-  checkFinite();
+  checkFinite(); // after correctAndPredict the predicted positions: a NaN in the corrected ones reaches them
 }
 
 void DemSystem::computeForcesDispatch(double t) {
@@ -772,7 +780,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) 
   const std::size_t n = particles_.size();
   // The container's pose for this evaluation, once: every wall loop (and chunk) reads it.
   wallOrigin_ = motion_.position(t);
-  wallVelocity_ = motion_.velocity(t);
+  wallSpeed_ = motion_.speed(t);
+  wallVelocity_ = wallSpeed_ * motion_.direction(); // motion_.velocity(t)
   const bool rebuilt = refreshPairs();
   WallSums total;
   if (pool_) {
@@ -1048,9 +1057,22 @@ EnergyState DemSystem::energyState() const {
 }
 
 void DemSystem::checkFinite() const {
-  // A NaN anywhere propagates into this sum; one pass over the positions is cheap next to the contacts.
+  // A NaN or an infinity anywhere propagates into these sums; one pass over the positions is cheap next to
+  // the contacts. Two vector accumulators, so that the adds do not wait for each other.
+  const double* x = particles_.x.empty() ? nullptr : particles_.x[0].data();
+  const std::size_t m = 3 * particles_.size();
+  lanes::Real acc0{}, acc1{};
+  std::size_t k = 0;
+  for (; k + 2 * lanes::kLanes <= m; k += 2 * lanes::kLanes) {
+    lanes::Real a, b;
+    std::memcpy(&a, x + k, sizeof a);
+    std::memcpy(&b, x + k + lanes::kLanes, sizeof b);
+    acc0 += a;
+    acc1 += b;
+  }
   double sum = 0.0;
-  for (const Vec3& x : particles_.x) sum += x.x() + x.y() + x.z();
+  for (; k < m; ++k) sum += x[k];
+  for (int l = 0; l < lanes::kLanes; ++l) sum += acc0[l] + acc1[l];
   if (!std::isfinite(sum)) {
     char buf[256];
     std::snprintf(

@@ -71,8 +71,20 @@ public:
   DemSystem& operator=(const DemSystem&) = delete;
 
   void step();
+  // `steps` steps. onStep(const DemSystem&) runs after each and may read time(), bedForce(),
+  // containerSpeed() and energyTotals(), not the particles: within a run the integrator predicts the next
+  // step in the pass that corrects this one (Integrator::correctAndPredict). After the last step the
+  // particles hold its corrected state, as after step().
+  template <class OnStep> void run(long steps, OnStep&& onStep) {
+    if (steps <= 0) return;
+    integrator_->predict(particles_);
+    for (long s = 1; s <= steps; ++s) {
+      advance(s < steps);
+      onStep(std::as_const(*this));
+    }
+  }
   void run(long steps) {
-    for (long s = 0; s < steps; ++s) step();
+    run(steps, [](const DemSystem&) {});
   }
 
   double time() const { return time_; }
@@ -88,6 +100,8 @@ public:
 
   // Force the walls exerted on the particles at the last force evaluation (lab frame) [N].
   const Vec3& bedForce() const { return bedForce_; }
+  // The container's speed along its direction at the last force evaluation, motion().speed(time()) [m/s].
+  double containerSpeed() const { return wallSpeed_; }
   const EnergyTotals& energyTotals() const { return totals_; }
   EnergyState energyState() const;
 
@@ -103,6 +117,10 @@ public:
   long meshQueries() const;
 
 private:
+  // Forces at time() + dt, then the corrector (and the next step's predictor if predictNext), the clock and
+  // the finiteness check. The prediction of this step has been made.
+  void advance(bool predictNext);
+
   // What a contact remembers while it lasts.
   struct ContactHistory {
     double approachSpeed = 0; // d_dot_a: at first touch, raised when the contact is struck faster later
@@ -246,6 +264,7 @@ private:
   Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
   // Container position and velocity at the time of the current force evaluation (set by computeForces).
   Vec3 wallOrigin_ = Vec3::Zero(), wallVelocity_ = Vec3::Zero();
+  double wallSpeed_ = 0.0;
   std::vector<NormalLawCoefficients> wallLaw_;
   std::vector<double> wallKt_, wallMt_;
   std::vector<double> wallMaxDamping_,

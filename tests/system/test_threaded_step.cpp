@@ -1,4 +1,4 @@
-// The threaded step loop against the serial one: a shaken bed of 3000 spheres, hit hard enough that the
+// The threaded step loop against the serial one, and the fused run against single steps: a shaken bed of 3000 spheres, hit hard enough that the
 // neighbour list is rebuilt during the run, must give bit-identical states, forces, energy ledger and
 // container force on 1 (the serial loop), 2 and 3 threads, for every normal law, friction law and wall kind.
 #include "engine/system/LatticeFill.h"
@@ -39,7 +39,10 @@ struct Outcome {
 // The baseline's fill ratio in a cube of edge 0.04 m (3000 / 58)^(1/3) = 0.149 m, ordered layers, every
 // sphere launched at up to 0.5 m/s in a seeded direction so that contacts form and break and the skin is
 // crossed; the container shakes at 100 Hz, Gamma 10.
-Outcome run(NormalLaw law, FrictionModel friction, WallKind kind, int threads) {
+// `stepwise`: step() kSteps times instead of run(kSteps), whose steps fuse the corrector with the next
+// predictor (Integrator::correctAndPredict); the container force of every step is kept in `bedForces`.
+Outcome run(NormalLaw law, FrictionModel friction, WallKind kind, int threads, bool stepwise = false,
+            IntegratorChoice integrator = IntegratorChoice::Gear5, std::vector<Vec3>* bedForces = nullptr) {
   const double edge = 0.04 * std::cbrt(kCount / 58.0);
   const LatticeFillResult fill = latticeFill(Vec3::Constant(0.5 * edge), kR, kCount, Vec3(0, 0, -1), 1);
   ParticleSet p;
@@ -67,10 +70,21 @@ Outcome run(NormalLaw law, FrictionModel friction, WallKind kind, int threads) {
   s.dt = 1.5e-6;
   s.threads = threads;
   s.parallelMinParticles = 1000;
+  s.integrator = integrator;
   const double omega = 2.0 * std::numbers::pi * 100.0;
   const SineMotion motion(Vec3(1, 0, 0), 10.0 * 9.81 / (omega * omega), omega);
   DemSystem sys(std::move(p), test::steelOnAluminium(0.8), walls, motion, s);
-  sys.run(kSteps);
+  auto keep = [&](const DemSystem& d) {
+    if (bedForces) bedForces->push_back(d.bedForce());
+  };
+  if (stepwise) {
+    for (long k = 0; k < kSteps; ++k) {
+      sys.step();
+      keep(sys);
+    }
+  } else {
+    sys.run(kSteps, keep);
+  }
   Outcome o;
   const ParticleSet& q = sys.particles();
   o.x = q.x;
@@ -145,6 +159,36 @@ TEST(ThreadedStep, CylinderIsBitIdentical) {
 
 TEST(ThreadedStep, MeshWallsAreBitIdentical) {
   checkLaw(FrictionModel::Sliding, WallKind::Mesh);
+}
+
+// run() predicts the next step in the pass that corrects this one; it must move the bed exactly as
+// step() after step() does, on one thread and on two, for Gear5 and for velocity Verlet (which fuses by
+// calling its two passes), and show the same container force after every step.
+void checkFusedRun(FrictionModel friction, NormalLaw law, IntegratorChoice integrator) {
+  for (int threads : {1, 2}) {
+    std::vector<Vec3> fused, stepped;
+    const Outcome a = run(law, friction, WallKind::Box, threads, false, integrator, &fused);
+    const Outcome b = run(law, friction, WallKind::Box, threads, true, integrator, &stepped);
+    EXPECT_GT(a.evaluations, kCount * kSteps / 2);
+    expectIdentical(a, b);
+    ASSERT_EQ(fused.size(), static_cast<std::size_t>(kSteps));
+    ASSERT_EQ(stepped.size(), fused.size());
+    std::size_t differing = 0;
+    for (std::size_t k = 0; k < fused.size(); ++k) differing += !sameBits(fused[k], stepped[k]);
+    EXPECT_EQ(differing, 0u) << "steps whose container force differs, " << threads << " threads";
+  }
+}
+
+TEST(FusedRun, Gear5SlidingMatchesSteps) {
+  checkFusedRun(FrictionModel::Sliding, NormalLaw::Gonthier, IntegratorChoice::Gear5);
+}
+
+TEST(FusedRun, Gear5LiggghtsHistoryMatchesSteps) {
+  checkFusedRun(FrictionModel::History, NormalLaw::LiggghtsHertz, IntegratorChoice::Gear5);
+}
+
+TEST(FusedRun, VelocityVerletMatchesSteps) {
+  checkFusedRun(FrictionModel::Sliding, NormalLaw::Gonthier, IntegratorChoice::VelocityVerlet);
 }
 
 // Below the size threshold the threads would cost more than they save: the serial loop runs.
