@@ -1,6 +1,8 @@
-// The threaded step loop against the serial one, and the fused run against single steps: a shaken bed of 3000 spheres, hit hard enough that the
+// The threaded step loop against the serial one: a shaken bed of 3000 spheres, hit hard enough that the
 // neighbour list is rebuilt during the run, must give bit-identical states, forces, energy ledger and
 // container force on 1 (the serial loop), 2 and 3 threads, for every normal law, friction law and wall kind.
+// The same scene checks DemSystem::run, whose steps fuse the corrector with the next predictor, against
+// single steps.
 #include "engine/system/LatticeFill.h"
 #include "geometry/ProceduralMeshes.h"
 #include "tests/system/SceneHelpers.h"
