@@ -25,6 +25,11 @@ inline Real splat(double a) {
 inline Real select(Mask m, Real a, Real b) {
   return m ? a : b;
 }
+inline bool any(Mask m) {
+  std::int64_t a = 0;
+  for (int l = 0; l < kLanes; ++l) a |= m[l];
+  return a != 0;
+}
 inline Real sqrt(Real a) {
   Real r;
   for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
@@ -55,6 +60,13 @@ inline Real dot(const Vec& a, const Vec& b) {
 }
 inline Vec cross(const Vec& a, const Vec& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Lanes built from one value per lane.
+template <class Get> inline Real gather(Get get) {
+  Real r;
+  for (int l = 0; l < kLanes; ++l) r[l] = get(l);
+  return r;
 }
 
 // detail::expSmallPositive, lane by lane (the table read is one load per lane).

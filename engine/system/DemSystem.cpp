@@ -19,20 +19,39 @@
 #include <map>
 #include <numbers>
 #include <tuple>
+#include <type_traits>
 
 namespace pdamp {
 
 namespace {
 
 // The analytic wall kinds, as analyticWallForces sees them: all overlaps of one particle, and wall normals.
+// A box without compartments can also tell, kLanes particles at a time, that none of them touches a wall
+// (`quiet`), with the arithmetic of BoxWalls::overlaps in lanes: most particles of a bed touch no wall, and
+// the loop skips them without the per-particle bit loop.
 struct BoxEval {
   static constexpr int kWallCount = BoxWalls::kWallCount;
   const BoxWalls* boxes;
   const int* compartment;
+  bool single = false; // one box: quiet() applies
   void eval(std::size_t i, const Vec3& p, double r, double (&out)[kWallCount]) const {
     boxes[compartment[i]].overlaps(p, r, out);
   }
   static Vec3 normal(int w) { return BoxWalls::inwardNormal(w); }
+  // Particles x[0 .. kLanes) of radii r[..], container at c0: no overlap > 0 with any wall (NaN counts as
+  // an overlap).
+  bool quiet(const Vec3* x, const double* r, const Vec3& c0) const {
+    using lanes::Real;
+    const BoxWalls& b = boxes[0];
+    const Real radius = lanes::gather([&](int l) { return r[l]; });
+    lanes::Mask touching{};
+    for (int a = 0; a < 3; ++a) {
+      const Real p = lanes::gather([&](int l) { return x[l][a]; }) - c0[a]; // x[i] - c0
+      const Real q = p - b.centre[a];
+      touching |= ~(radius - (q + b.half[a]) <= 0.0) | ~(radius - (b.half[a] - q) <= 0.0);
+    }
+    return !lanes::any(touching);
+  }
 };
 struct CylinderEval {
   static constexpr int kWallCount = CylinderWalls::kWallCount;
@@ -85,6 +104,8 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
   }
   if (n == 0) throw InputError("a simulation needs at least one particle");
   if (settings_.skin <= 0.0) settings_.skin = 0.1 * rMin;
+  weight_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) weight_[i] = particles_.mass[i] * settings_.gravity;
 
   // The broadphase works in the lab frame: the world box is the container's sweep plus a margin.
   const Vec3 sweep = motion_.amplitude() * motion_.direction().cwiseAbs();
@@ -377,12 +398,13 @@ int DemSystem::threads() const {
 
 void DemSystem::initForces(std::size_t begin, std::size_t end) {
   ParticleSet& p = particles_;
-  const Vec3 g = settings_.gravity;
   const bool spin = rotation_;
-  for (std::size_t i = begin; i < end; ++i) {
-    p.force[i] = p.mass[i] * g;
-    if (spin) p.torque[i].setZero();
-  }
+  std::copy(weight_.begin() + static_cast<std::ptrdiff_t>(begin),
+            weight_.begin() + static_cast<std::ptrdiff_t>(end),
+            p.force.begin() + static_cast<std::ptrdiff_t>(begin));
+  if (spin)
+    std::fill(p.torque.begin() + static_cast<std::ptrdiff_t>(begin),
+              p.torque.begin() + static_cast<std::ptrdiff_t>(end), Vec3::Zero());
   if (settings_.settlingDrag > 0.0) {
     const double c = settings_.settlingDrag;
     for (std::size_t i = begin; i < end; ++i) {
@@ -683,7 +705,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double 
 template <NormalLaw N, FrictionModel F>
 void DemSystem::analyticWalls(double t, std::size_t begin, std::size_t end, WallSums& sums) {
   if (walls_.kind() == ContainerWalls::Kind::Box)
-    analyticWallForces<N, F>(BoxEval{walls_.boxes().data(), compartment_.data()}, t, begin, end, sums);
+    analyticWallForces<N, F>(BoxEval{walls_.boxes().data(), compartment_.data(), walls_.boxes().size() == 1},
+                             t, begin, end, sums);
   else
     analyticWallForces<N, F>(CylinderEval{walls_.cylinderWalls(), Vec3::Zero()}, t, begin, end, sums);
 }
@@ -854,7 +877,7 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
   const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
   WallGroup g;
-  for (std::size_t i = begin; i < end; ++i) {
+  auto particle = [&](std::size_t i) {
     const Vec3 pos = x[i] - c0;
     double overlaps[kWalls];
     walls.eval(i, pos, radius[i], overlaps);
@@ -862,7 +885,7 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
     for (int wi = 0; wi < kWalls; ++wi)
       touching |= static_cast<unsigned>(!(overlaps[wi] <= 0.0)) << wi; // NaN counts as touching
     unsigned todo = touching | wallMask[i];
-    if (todo == 0) continue;
+    if (todo == 0) return;
     wallMask[i] = static_cast<unsigned char>(touching);
     do {
       const int wi = std::countr_zero(todo);
@@ -890,7 +913,21 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
         g.count = 0;
       }
     } while (todo != 0);
+  };
+  std::size_t i = begin;
+  if constexpr (std::is_same_v<Walls, BoxEval>) {
+    if (walls.single) {
+      constexpr std::size_t kBlock = lanes::kLanes;
+      for (; i + kBlock <= end; i += kBlock) {
+        std::uint32_t touchedLastStep;
+        static_assert(sizeof touchedLastStep == kBlock);
+        std::memcpy(&touchedLastStep, wallMask + i, sizeof touchedLastStep);
+        if (touchedLastStep == 0 && walls.quiet(x + i, radius + i, c0)) continue;
+        for (std::size_t l = 0; l < kBlock; ++l) particle(i + l);
+      }
+    }
   }
+  for (; i < end; ++i) particle(i);
   if (g.count > 0) wallLanes<N, F>(g, t, sums);
 }
 

@@ -248,6 +248,7 @@ private:
   void slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
                     const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
                     lanes::Real& frictionPower) const;
+  std::vector<Vec3> weight_;            // m g per particle: the force every evaluation starts from
   std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
   std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
   std::vector<ContactHistory> wallContacts_; // analytic walls: kMaxAnalyticWalls per particle
