@@ -494,9 +494,9 @@ void DemSystem::normalLanes(const lanes::Real& lawK, const lanes::Real& lawDampi
 }
 
 // Sliding friction (FrictionLaws.h, slidingFriction) in lanes: adds F_t to f, sets n x F_t and the power.
-void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
-                             const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
-                             lanes::Real& frictionPower) const {
+inline void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
+                                    const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
+                                    lanes::Real& frictionPower) const {
   using lanes::Real;
   const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
   const Real speed2 = lanes::dot(vt, vt);
@@ -518,10 +518,11 @@ void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, cons
 // LIGGGHTS' tangential history model (HistoryFriction.h, historyFriction) in lanes: each lane's spring is
 // read from and written back to springs[l] (lanes below `count` only); adds F_t to f, sets n x F_t and the
 // power. Both branches of the Coulomb test are computed and one kept.
-void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes], int count, const lanes::Vec& vRel,
-                             const lanes::Vec& nrm, const lanes::Real& fn, const lanes::Real& overlap,
-                             const lanes::Real& ktCoeff, const lanes::Real& historyDamping, lanes::Vec& f,
-                             lanes::Vec& nxf, lanes::Real& frictionPower) const {
+inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes], int count,
+                                    const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
+                                    const lanes::Real& overlap, const lanes::Real& ktCoeff,
+                                    const lanes::Real& historyDamping, lanes::Vec& f, lanes::Vec& nxf,
+                                    lanes::Real& frictionPower) const {
   using lanes::kLanes;
   using lanes::Real;
   const double dt = settings_.dt;

@@ -241,13 +241,14 @@ private:
                           const lanes::Real& overlapRate, const lanes::Real& damping,
                           const lanes::Real& maxDamping, lanes::Real& fn, lanes::Real& normalPower,
                           lanes::Mask& capped);
-  void historyLanes(SpringState* const (&springs)[lanes::kLanes], int count, const lanes::Vec& vRel,
-                    const lanes::Vec& nrm, const lanes::Real& fn, const lanes::Real& overlap,
-                    const lanes::Real& ktCoeff, const lanes::Real& historyDamping, lanes::Vec& f,
-                    lanes::Vec& nxf, lanes::Real& frictionPower) const;
-  void slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
-                    const lanes::Real& frictionCap, lanes::Vec& f, lanes::Vec& nxf,
-                    lanes::Real& frictionPower) const;
+  [[gnu::always_inline]] void historyLanes(SpringState* const (&springs)[lanes::kLanes], int count,
+                                           const lanes::Vec& vRel, const lanes::Vec& nrm,
+                                           const lanes::Real& fn, const lanes::Real& overlap,
+                                           const lanes::Real& ktCoeff, const lanes::Real& historyDamping,
+                                           lanes::Vec& f, lanes::Vec& nxf, lanes::Real& frictionPower) const;
+  [[gnu::always_inline]] void slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nrm,
+                                           const lanes::Real& fn, const lanes::Real& frictionCap,
+                                           lanes::Vec& f, lanes::Vec& nxf, lanes::Real& frictionPower) const;
   std::vector<Vec3> weight_;            // m g per particle: the force every evaluation starts from
   std::vector<int> neighbours_;         // per particle at the last rebuild: candidate pairs + touched walls
   std::vector<unsigned char> wallMask_; // analytic walls, per particle: bit w set while touching wall w
