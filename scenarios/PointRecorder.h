@@ -2,7 +2,8 @@
 // What one excitation point records for the results file besides its metrics (scenario key `output`): the
 // time series of the measured window, sampled every few steps, and particle snapshots at the container's
 // x = 0 crossings or N times per period. simulatePoint calls it at the window's start, after each measured
-// step and at the end; without a recorder the step loop only tests a null pointer.
+// step and at the end. Without a recorder a point runs its steps between mode snapshots as one fused
+// DemSystem::run; with one it takes single steps, since the recorder reads the particles after each.
 #include "analysis/ResultsFile.h"
 #include "scenarios/Scenario.h"
 
