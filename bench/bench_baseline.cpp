@@ -5,7 +5,8 @@
 // points, interleaved. The settled bed is prepared once and excluded from the timings (a sweep reuses it
 // too).
 //
-//   build/bench/bench_baseline [runs]
+//   build/bench/bench_baseline [runs] [peer [F]]
+// `peer` runs the LIGGGHTS scene alone, `peer F` its point at F Hz alone (for profiling one point).
 #include "scenarios/BedPreparation.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/ScenarioLoader.h"
