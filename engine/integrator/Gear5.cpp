@@ -43,107 +43,71 @@ double* flat(std::vector<Vec3>& v) {
 }
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be unpadded for the flat Gear loops");
 
-// Pascal-triangle (Taylor) predictor of the 6-value translational set; v = y1 / dt.
-void predictTranslation(std::size_t m, double invDt, double* __restrict x, double* __restrict v,
-                        double* __restrict y1, double* __restrict y2, double* __restrict y3,
-                        double* __restrict y4, const double* __restrict y5) {
-  for (std::size_t k = 0; k < m; ++k) {
-    const double a1 = y1[k], a2 = y2[k], a3 = y3[k], a4 = y4[k], a5 = y5[k];
-    x[k] += a1 + a2 + a3 + a4 + a5;
-    const double b1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
-    y1[k] = b1;
-    y2[k] = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
-    y3[k] = a3 + 4.0 * a4 + 10.0 * a5;
-    y4[k] = a4 + 5.0 * a5;
-    v[k] = invDt * b1;
-  }
+// One component's updates. The loops below are made of them, so a fused corrector and predictor does the
+// same arithmetic as the two passes; once inlined, the values passed by reference stay in registers.
+//
+// Pascal-triangle (Taylor) predictor of the 6-value translational set; returns the new y1 (v = y1 / dt).
+[[gnu::always_inline]] inline double predictTranslation(double& x, double& y1, double& y2, double& y3,
+                                                        double& y4, double y5) {
+  const double a1 = y1, a2 = y2, a3 = y3, a4 = y4, a5 = y5;
+  x += a1 + a2 + a3 + a4 + a5;
+  y1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
+  y2 = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
+  y3 = a3 + 4.0 * a4 + 10.0 * a5;
+  y4 = a4 + 5.0 * a5;
+  return y1;
 }
-
 // Predictor of the 5-value first-order rotational set.
-void predictRotation(std::size_t m, double* __restrict w, double* __restrict z1, double* __restrict z2,
-                     double* __restrict z3, const double* __restrict z4) {
-  for (std::size_t k = 0; k < m; ++k) {
-    const double a1 = z1[k], a2 = z2[k], a3 = z3[k], a4 = z4[k];
-    w[k] += a1 + a2 + a3 + a4;
-    z1[k] = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4;
-    z2[k] = a2 + 3.0 * a3 + 6.0 * a4;
-    z3[k] = a3 + 4.0 * a4;
-  }
+[[gnu::always_inline]] inline void predictRotation(double& w, double& z1, double& z2, double& z3, double z4) {
+  const double a1 = z1, a2 = z2, a3 = z3, a4 = z4;
+  w += a1 + a2 + a3 + a4;
+  z1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4;
+  z2 = a2 + 3.0 * a3 + 6.0 * a4;
+  z3 = a3 + 4.0 * a4;
+}
+// Corrector of the translational set with delta = dt^2/2 F/m - y2; returns the new y1.
+[[gnu::always_inline]] inline double correctTranslation(double delta, double& x, double& y1, double& y2,
+                                                        double& y3, double& y4, double& y5) {
+  x += kC0 * delta;
+  y1 += kC1 * delta;
+  y2 += delta;
+  y3 += kC3 * delta;
+  y4 += kC4 * delta;
+  y5 += kC5 * delta;
+  return y1;
+}
+// Corrector of the rotational set with delta = dt M/I - z1.
+[[gnu::always_inline]] inline void correctRotation(double delta, double& w, double& z1, double& z2,
+                                                   double& z3, double& z4) {
+  w += kZ0 * delta;
+  z1 += delta;
+  z2 += kZ2 * delta;
+  z3 += kZ3 * delta;
+  z4 += kZ4 * delta;
 }
 
-// Corrector of the translational set: delta = dt^2/2 F/m - y2 with scale[k] = dt^2/(2 m) per component.
-void correctTranslation(std::size_t m, double invDt, const double* __restrict scale,
-                        const double* __restrict f, double* __restrict x, double* __restrict v,
-                        double* __restrict y1, double* __restrict y2, double* __restrict y3,
-                        double* __restrict y4, double* __restrict y5) {
+// The passes over m components: the corrector, the predictor, or the corrector and then the predictor.
+// scale[k] = dt^2/(2 m) (translation) or dt/I (rotation) per component.
+template <bool Correct, bool Predict>
+void translationPass(std::size_t m, double invDt, const double* __restrict scale, const double* __restrict f,
+                     double* __restrict x, double* __restrict v, double* __restrict y1, double* __restrict y2,
+                     double* __restrict y3, double* __restrict y4, double* __restrict y5) {
   for (std::size_t k = 0; k < m; ++k) {
-    const double delta = scale[k] * f[k] - y2[k];
-    x[k] += kC0 * delta;
-    const double b1 = y1[k] + kC1 * delta;
-    y1[k] = b1;
-    y2[k] += delta;
-    y3[k] += kC3 * delta;
-    y4[k] += kC4 * delta;
-    y5[k] += kC5 * delta;
+    double b1 = 0.0;
+    if constexpr (Correct)
+      b1 = correctTranslation(scale[k] * f[k] - y2[k], x[k], y1[k], y2[k], y3[k], y4[k], y5[k]);
+    if constexpr (Predict) b1 = predictTranslation(x[k], y1[k], y2[k], y3[k], y4[k], y5[k]);
     v[k] = invDt * b1;
   }
 }
 
-// Corrector of the rotational set: delta = dt M/I - z1 with scale[k] = dt/I per component.
-void correctRotation(std::size_t m, const double* __restrict scale, const double* __restrict torque,
-                     double* __restrict w, double* __restrict z1, double* __restrict z2,
-                     double* __restrict z3, double* __restrict z4) {
+template <bool Correct, bool Predict>
+void rotationPass(std::size_t m, const double* __restrict scale, const double* __restrict torque,
+                  double* __restrict w, double* __restrict z1, double* __restrict z2, double* __restrict z3,
+                  double* __restrict z4) {
   for (std::size_t k = 0; k < m; ++k) {
-    const double delta = scale[k] * torque[k] - z1[k];
-    w[k] += kZ0 * delta;
-    z1[k] += delta;
-    z2[k] += kZ2 * delta;
-    z3[k] += kZ3 * delta;
-    z4[k] += kZ4 * delta;
-  }
-}
-// correctTranslation and then predictTranslation on each component, with their expressions: the corrected
-// values stay in registers instead of going through memory, and the corrector's v is not stored since the
-// predictor overwrites it.
-void correctPredictTranslation(std::size_t m, double invDt, const double* __restrict scale,
-                               const double* __restrict f, double* __restrict x, double* __restrict v,
-                               double* __restrict y1, double* __restrict y2, double* __restrict y3,
-                               double* __restrict y4, double* __restrict y5) {
-  for (std::size_t k = 0; k < m; ++k) {
-    const double delta = scale[k] * f[k] - y2[k];
-    const double a0 = x[k] + kC0 * delta;
-    const double a1 = y1[k] + kC1 * delta;
-    const double a2 = y2[k] + delta;
-    const double a3 = y3[k] + kC3 * delta;
-    const double a4 = y4[k] + kC4 * delta;
-    const double a5 = y5[k] + kC5 * delta;
-    x[k] = a0 + (a1 + a2 + a3 + a4 + a5);
-    const double b1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
-    y1[k] = b1;
-    y2[k] = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
-    y3[k] = a3 + 4.0 * a4 + 10.0 * a5;
-    y4[k] = a4 + 5.0 * a5;
-    y5[k] = a5;
-    v[k] = invDt * b1;
-  }
-}
-
-// correctRotation and then predictRotation, likewise.
-void correctPredictRotation(std::size_t m, const double* __restrict scale, const double* __restrict torque,
-                            double* __restrict w, double* __restrict z1, double* __restrict z2,
-                            double* __restrict z3, double* __restrict z4) {
-  for (std::size_t k = 0; k < m; ++k) {
-    const double delta = scale[k] * torque[k] - z1[k];
-    const double a0 = w[k] + kZ0 * delta;
-    const double a1 = z1[k] + delta;
-    const double a2 = z2[k] + kZ2 * delta;
-    const double a3 = z3[k] + kZ3 * delta;
-    const double a4 = z4[k] + kZ4 * delta;
-    w[k] = a0 + (a1 + a2 + a3 + a4);
-    z1[k] = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4;
-    z2[k] = a2 + 3.0 * a3 + 6.0 * a4;
-    z3[k] = a3 + 4.0 * a4;
-    z4[k] = a4;
+    if constexpr (Correct) correctRotation(scale[k] * torque[k] - z1[k], w[k], z1[k], z2[k], z3[k], z4[k]);
+    if constexpr (Predict) predictRotation(w[k], z1[k], z2[k], z3[k], z4[k]);
   }
 }
 } // namespace
@@ -177,48 +141,33 @@ template <class Update> void forChunks(WorkerPool* pool, std::size_t m, Update u
 }
 } // namespace
 
-void Gear5::predict(ParticleSet& p) {
+template <bool Correct, bool Predict> void Gear5::pass(ParticleSet& p) {
   const std::size_t m = 3 * p.size();
   double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
+  const double *f = flat(p.force), *tq = flat(p.torque);
   double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
   double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
+  const double *as = accelScale_.data(), *ss = spinScale_.data();
   const double invDt = 1.0 / dt_;
   const bool rotation = rotation_;
   forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
-    predictTranslation(count, invDt, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o, y5 + o);
-    if (rotation) predictRotation(count, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
+    translationPass<Correct, Predict>(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o,
+                                      y4 + o, y5 + o);
+    if (rotation)
+      rotationPass<Correct, Predict>(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
   });
+}
+
+void Gear5::predict(ParticleSet& p) {
+  pass<false, true>(p);
 }
 
 void Gear5::correct(ParticleSet& p) {
-  const std::size_t m = 3 * p.size();
-  double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
-  const double *f = flat(p.force), *tq = flat(p.torque);
-  double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
-  double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
-  const double *as = accelScale_.data(), *ss = spinScale_.data();
-  const double invDt = 1.0 / dt_;
-  const bool rotation = rotation_;
-  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
-    correctTranslation(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o, y5 + o);
-    if (rotation) correctRotation(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
-  });
+  pass<true, false>(p);
 }
 
 void Gear5::correctAndPredict(ParticleSet& p) {
-  const std::size_t m = 3 * p.size();
-  double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
-  const double *f = flat(p.force), *tq = flat(p.torque);
-  double *y1 = flat(y_[1]), *y2 = flat(y_[2]), *y3 = flat(y_[3]), *y4 = flat(y_[4]), *y5 = flat(y_[5]);
-  double *z1 = flat(z_[1]), *z2 = flat(z_[2]), *z3 = flat(z_[3]), *z4 = flat(z_[4]);
-  const double *as = accelScale_.data(), *ss = spinScale_.data();
-  const double invDt = 1.0 / dt_;
-  const bool rotation = rotation_;
-  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
-    correctPredictTranslation(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o, y4 + o,
-                              y5 + o);
-    if (rotation) correctPredictRotation(count, ss + o, tq + o, w + o, z1 + o, z2 + o, z3 + o, z4 + o);
-  });
+  pass<true, true>(p);
 }
 
 void Gear5::setTimeStep(double dt) {

@@ -27,6 +27,8 @@ public:
 
 private:
   void updateScales(const ParticleSet& p);
+  // One pass over the arrays: the corrector, the predictor, or both per component (correctAndPredict).
+  template <bool Correct, bool Predict> void pass(ParticleSet& p);
 
   double dt_ = 0.0;
   bool rotation_ = false;
