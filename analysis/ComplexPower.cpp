@@ -77,8 +77,8 @@ ComplexPowerResult complexPowerFromAmplitudes(std::complex<double> forceAmplitud
   return r;
 }
 
-ComplexPowerResult complexPower(std::span<const double> force, std::span<const double> velocity, double dt,
-                                double omega, double startTime) {
+PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span<const double> velocity,
+                                        double dt, double omega, double startTime) {
   if (!(std::isfinite(omega) && omega > 0.0)) {
     throw InputError("complexPower: omega must be finite and > 0, got " + formatNumber(omega));
   }
@@ -113,39 +113,72 @@ ComplexPowerResult complexPower(std::span<const double> force, std::span<const d
                      " steps, not a whole number; pass the last M whole periods (N = M * " +
                      std::to_string(n) + " samples)");
   }
-  if (total > static_cast<std::size_t>(INT_MAX)) {
+  const std::size_t periods = total / n;
+  if (2 * periods > static_cast<std::size_t>(INT_MAX) || n > static_cast<std::size_t>(INT_MAX)) {
     throw InputError("complexPower: " + std::to_string(total) +
-                     " samples exceed FFTW's int length; use fewer "
-                     "periods or SingleBinProjector");
+                     " samples exceed FFTW's int counts; use fewer periods or SingleBinProjector");
   }
   checkFinite(force, "force");
   checkFinite(velocity, "velocity");
 
-  const std::size_t periods = total / n;
-  const int length = static_cast<int>(total);
-  std::vector<double> in(total);
-  std::vector<std::complex<double>> out(total / 2 + 1);
-  // std::complex<double> is layout-compatible with fftw_complex (double[2]).
-  auto* outFftw = reinterpret_cast<fftw_complex*>(out.data());
-  PlanPtr plan;
-  {
+  // Every period of a signal is one transform of a single batched plan. Bin 1 of a period is its
+  // fundamental, and the window's bin M is the sum of the periods' bins 1 (e^{-2 pi i M k / N} =
+  // e^{-2 pi i (k mod n) / n} when N = M n), so one pass gives both. Short transforms stay in cache, and one
+  // plan replaces a plan per period. FFTW_ESTIMATE plans without touching the arrays, and an out-of-place
+  // r2c transform leaves its input as it was, so the plan reads the caller's samples in place.
+  const std::size_t bins = n / 2 + 1;
+  const std::unique_ptr<fftw_complex[], decltype(&fftw_free)> out(fftw_alloc_complex(periods * bins),
+                                                                  &fftw_free);
+  if (!out) throw NumericalError("complexPower: out of memory for " + std::to_string(total) + " samples");
+  auto* forceIn = const_cast<double*>(force.data());
+  auto* velocityIn = const_cast<double*>(velocity.data());
+  const int length = static_cast<int>(n);
+  auto makePlan = [&](double* in) {
     std::lock_guard<std::mutex> lock(fftwPlannerMutex());
-    plan.reset(fftw_plan_dft_r2c_1d(length, in.data(), outFftw, FFTW_ESTIMATE));
-  }
-  if (!plan)
-    throw NumericalError("complexPower: FFTW could not create an r2c plan of length " +
-                         std::to_string(total));
-
-  // X^ = 2 X_M / N (physics-reference 5.2); e^{-i omega t0} refers the phase to t = 0.
-  const std::complex<double> scale = std::polar(2.0 / static_cast<double>(total), -omega * startTime);
-  auto binAmplitude = [&](std::span<const double> signal) {
-    std::copy(signal.begin(), signal.end(), in.begin());
-    fftw_execute(plan.get());
-    return scale * out[periods];
+    PlanPtr plan(fftw_plan_many_dft_r2c(1, &length, static_cast<int>(periods), in, nullptr, 1, length,
+                                        out.get(), nullptr, 1, static_cast<int>(bins), FFTW_ESTIMATE));
+    if (!plan)
+      throw NumericalError("complexPower: FFTW could not plan " + std::to_string(periods) +
+                           " r2c transforms of length " + std::to_string(n));
+    return plan;
   };
-  const std::complex<double> forceAmplitude = binAmplitude(force);
-  const std::complex<double> velocityAmplitude = binAmplitude(velocity);
-  return complexPowerFromAmplitudes(forceAmplitude, velocityAmplitude, static_cast<int>(periods), total);
+  std::vector<std::complex<double>> forceBins(periods), velocityBins(periods);
+  auto binsOne = [&](std::vector<std::complex<double>>& to) {
+    for (std::size_t p = 0; p < periods; ++p) to[p] = {out[p * bins + 1][0], out[p * bins + 1][1]};
+  };
+  const PlanPtr plan = makePlan(forceIn);
+  fftw_execute(plan.get());
+  binsOne(forceBins);
+  // The plan may run on other arrays of the same SIMD alignment; else the velocity gets its own.
+  if (fftw_alignment_of(velocityIn) == fftw_alignment_of(forceIn)) {
+    fftw_execute_dft_r2c(plan.get(), velocityIn, out.get());
+  } else {
+    const PlanPtr own = makePlan(velocityIn);
+    fftw_execute(own.get());
+  }
+  binsOne(velocityBins);
+
+  // X^ = 2 X_1 / n for a period and 2 X_M / N for the window (physics-reference 5.2); e^{-i omega t0}
+  // refers the phases to t = 0.
+  PeriodResolvedPower r;
+  r.periods.reserve(periods);
+  std::complex<double> forceBin = 0.0, velocityBin = 0.0;
+  for (std::size_t p = 0; p < periods; ++p) {
+    forceBin += forceBins[p];
+    velocityBin += velocityBins[p];
+    const double t0 = startTime + static_cast<double>(p * n) * dt;
+    const std::complex<double> scale = std::polar(2.0 / static_cast<double>(n), -omega * t0);
+    r.periods.push_back(complexPowerFromAmplitudes(scale * forceBins[p], scale * velocityBins[p], 1, n));
+  }
+  const std::complex<double> scale = std::polar(2.0 / static_cast<double>(total), -omega * startTime);
+  r.window =
+      complexPowerFromAmplitudes(scale * forceBin, scale * velocityBin, static_cast<int>(periods), total);
+  return r;
+}
+
+ComplexPowerResult complexPower(std::span<const double> force, std::span<const double> velocity, double dt,
+                                double omega, double startTime) {
+  return periodResolvedPower(force, velocity, dt, omega, startTime).window;
 }
 
 double meanPower(std::span<const double> force, std::span<const double> velocity) {

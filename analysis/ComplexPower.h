@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 namespace pdamp {
 
@@ -27,12 +28,21 @@ ComplexPowerResult complexPowerFromAmplitudes(std::complex<double> forceAmplitud
 
 // Complex power from samples f_k = f(t0 + k dt), k = 0..N-1, that cover exactly M whole periods of omega:
 // one period must be a whole number n >= 3 of steps (|omega dt n - 2 pi| <= 1e-9 * 2 pi) and N = M n.
-// Uses one FFTW r2c transform per signal at full step resolution; the fundamental sits exactly in bin M, so
-// no window function and no leakage: X^ = 2 X_M / N, rotated by e^{-i omega t0} so that phases refer to t =
-// 0. Throws InputError for mismatched sizes or a window that is not whole periods (the message names the
-// fix), NumericalError for non-finite samples.
+// Transforms each period of each signal with FFTW (r2c, at full step resolution) and sums the periods'
+// fundamentals, which is the window's bin M exactly: X^ = 2 X_M / N, no window function and no leakage,
+// rotated by e^{-i omega t0} so that phases refer to t = 0. Throws InputError for mismatched sizes or a
+// window that is not whole periods (the message names the fix), NumericalError for non-finite samples.
 ComplexPowerResult complexPower(std::span<const double> force, std::span<const double> velocity, double dt,
                                 double omega, double startTime = 0.0);
+
+// The same window's complex power, and that of each of its periods alone (period p starts at
+// t0 + p n dt, its phases also refer to t = 0), from the same transforms.
+struct PeriodResolvedPower {
+  ComplexPowerResult window;
+  std::vector<ComplexPowerResult> periods;
+};
+PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span<const double> velocity,
+                                        double dt, double omega, double startTime = 0.0);
 
 // (1/N) sum_k f_k v_k with compensated summation. Over whole periods with a pure-cosine velocity this equals
 // Re P of complexPower to rounding (Parseval; physics-reference 5.3); the DEM energy ledger checks against

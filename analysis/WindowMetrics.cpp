@@ -12,15 +12,16 @@ WindowMetrics windowMetrics(std::span<const double> force, std::span<const doubl
     throw InputError("windowMetrics: a period must have at least one step, got " +
                      std::to_string(stepsPerPeriod));
   WindowMetrics w;
-  w.power = complexPower(force, velocity, dt, omega, tStart);
+  const PeriodResolvedPower power = periodResolvedPower(force, velocity, dt, omega, tStart);
+  if (power.periods.front().samples != static_cast<std::size_t>(stepsPerPeriod))
+    throw InputError("windowMetrics: " + std::to_string(stepsPerPeriod) + " steps per period given, but " +
+                     "omega dt makes a period " + std::to_string(power.periods.front().samples) + " steps");
+  w.power = power.window;
   w.metrics = damperMetrics(w.power, omega, speedAmplitude, bedMass, containerMass);
   // eta* of each period alone, for the stationarity check (a drifting window needs more periods).
-  const std::size_t n = static_cast<std::size_t>(stepsPerPeriod);
-  for (std::size_t from = 0; from + n <= force.size(); from += n) {
-    const ComplexPowerResult one = complexPower(force.subspan(from, n), velocity.subspan(from, n), dt, omega,
-                                                tStart + static_cast<double>(from) * dt);
+  w.etaStarPerPeriod.reserve(power.periods.size());
+  for (const ComplexPowerResult& one : power.periods)
     w.etaStarPerPeriod.push_back(damperMetrics(one, omega, speedAmplitude, bedMass, containerMass).etaStar);
-  }
   w.trend = trendCheck(w.etaStarPerPeriod);
   return w;
 }

@@ -1,11 +1,12 @@
-// complexPower (FFTW), meanPower and SingleBinProjector on synthetic drive forces whose complex power is
-// known in closed form (physics-reference 5.1-5.3).
+// complexPower and periodResolvedPower (FFTW), meanPower and SingleBinProjector on synthetic drive forces
+// whose complex power is known in closed form (physics-reference 5.1-5.3).
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
 #include "engine/core/Errors.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -273,6 +274,49 @@ TEST(ComplexPower, RejectsBadInput) {
   EXPECT_THROW(SingleBinProjector(1.0).amplitude(0.0), InputError);
   sig.f[17] = std::nan("");
   EXPECT_THROW(complexPower(sig.f, sig.v, period / 400, s.omega), NumericalError);
+}
+
+// periodResolvedPower against a direct DFT of each period (an independent method), with an odd number of
+// steps per period, and with the velocity in an array of the force's alignment and of another one (the two
+// ways the velocity is transformed). The inputs are read in place and must come back unchanged.
+TEST(PeriodResolvedPower, EachPeriodIsItsDirectBinAndTheWindowTheirMean) {
+  Synthetic s;
+  s.noise = 0.5;
+  const int n = 401, periods = 7;
+  const double dt = 2.0 * kPi / (s.omega * n);
+  const double t0 = 0.25 * 2.0 * kPi / s.omega;
+  const Signals sig = sample(s, dt, static_cast<std::size_t>(n * periods), t0);
+  for (std::size_t shift : {0u, 1u}) {
+    // velocity at `shift` doubles into its buffer: the same alignment as the force's, or another.
+    std::vector<double> buffer(shift + sig.v.size());
+    std::copy(sig.v.begin(), sig.v.end(), buffer.begin() + static_cast<std::ptrdiff_t>(shift));
+    const std::span<const double> velocity(buffer.data() + shift, sig.v.size());
+    const std::vector<double> forceBefore = sig.f;
+    const PeriodResolvedPower r = periodResolvedPower(sig.f, velocity, dt, s.omega, t0);
+    EXPECT_EQ(sig.f, forceBefore);
+    EXPECT_TRUE(std::equal(velocity.begin(), velocity.end(), sig.v.begin()));
+
+    ASSERT_EQ(r.periods.size(), static_cast<std::size_t>(periods));
+    std::complex<double> meanForce = 0.0;
+    for (int p = 0; p < periods; ++p) {
+      const auto from = static_cast<std::ptrdiff_t>(p * n);
+      const std::vector<double> f(sig.f.begin() + from, sig.f.begin() + from + n);
+      const std::vector<double> v(sig.v.begin() + from, sig.v.begin() + from + n);
+      const std::vector<double> t(sig.t.begin() + from, sig.t.begin() + from + n);
+      const ComplexPowerResult& one = r.periods[static_cast<std::size_t>(p)];
+      EXPECT_EQ(one.periods, 1);
+      EXPECT_EQ(one.samples, static_cast<std::size_t>(n));
+      EXPECT_LT(relErr(one.forceAmplitude, directBin(f, t, s.omega)), 1e-12) << "period " << p;
+      EXPECT_LT(relErr(one.velocityAmplitude, directBin(v, t, s.omega)), 1e-12) << "period " << p;
+      meanForce += one.forceAmplitude / static_cast<double>(periods);
+    }
+    EXPECT_LT(relErr(r.window.forceAmplitude, directBin(sig.f, sig.t, s.omega)), 1e-12);
+    EXPECT_LT(relErr(r.window.velocityAmplitude, directBin(sig.v, sig.t, s.omega)), 1e-12);
+    EXPECT_LT(relErr(r.window.forceAmplitude, meanForce), 1e-12);
+    const ComplexPowerResult whole = complexPower(sig.f, velocity, dt, s.omega, t0);
+    EXPECT_EQ(whole.forceAmplitude, r.window.forceAmplitude);
+    EXPECT_EQ(whole.periods, periods);
+  }
 }
 
 // FFTW plan creation is serialised; concurrent calls (the runner's threads) give the serial answer.
