@@ -76,6 +76,13 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
   const Vec3 dir = m.toContainer(e.direction).normalized(); // pdamp simulates in the container's axes
   const Vec3 startVelocity = e.amplitude * omega * dir;     // x = X sin(Omega t): at t = 0, v = V
+  // LIGGGHTS sets the mesh's velocity in each step's move, not at a run's set-up, so the first force
+  // evaluation of a run sees the walls at rest under a bed moving at V: at 40 Hz, Gamma 1 that is -23 N
+  // on the baseline bed, which the first half kick turns into -8e-5 m/s of the bed's speed (0.2 % of V),
+  // undone by friction over about 60 steps. The deck therefore moves the mesh one step with the particles
+  // frozen (no integrator), the mesh's velocity stays set for the set-up of the main run, and the particles
+  // start shifted by that step's displacement, so that the container-frame state is pdamp's.
+  const Vec3 preStep = std::cos(omega * d.timeStep.dt) * d.timeStep.dt * startVelocity;
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
   // type even when a particle group shares the material.
@@ -112,7 +119,7 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   data += "Atoms\n\n"; // granular: id type diameter density x y z
   for (std::size_t i = 0; i < bed.size(); ++i)
     data += std::to_string(i + 1) + " " + std::to_string(bed.material[i] + 1) + " " +
-            g17(2.0 * bed.radius[i]) + " " + g17(bed.density[i]) + " " + vec(bed.x[i]) + "\n";
+            g17(2.0 * bed.radius[i]) + " " + g17(bed.density[i]) + " " + vec(bed.x[i] + preStep) + "\n";
   data += "\nVelocities\n\n"; // id vx vy vz wx wy wz: the bed co-moves with the container at t = 0
   for (std::size_t i = 0; i < bed.size(); ++i)
     data += std::to_string(i + 1) + " " + vec(bed.v[i] + startVelocity) + " " + vec(bed.w[i]) + "\n";
@@ -135,7 +142,7 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   line("# Same scene as `pdamp run` of the scenario: container surface " + d.meshFile + ", bed " +
        d.dataFile + " (co-moving with the container at t = 0), dt " + g17(d.timeStep.dt) + " s, " +
        std::to_string(s.simulation.periods) + " periods of " + std::to_string(n) + " steps in ONE run");
-  line("# (fix move/mesh restarts its clock at every run command).");
+  line("# (fix move/mesh restarts its clock at every run command), after one step of the mesh alone.");
   line("variable record index 1");
   line("atom_style granular");
   line("atom_modify map array");
@@ -173,10 +180,15 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   if (g.norm() > 0.0) line("fix gravity all gravity " + g17(g.norm()) + " vector " + vec(g.normalized()));
   line("fix cad all mesh/surface/stress file " + d.meshFile + " type " + std::to_string(wallType));
   line("fix walls all wall/gran model hertz tangential history mesh n_meshes 1 meshes cad");
-  line("fix integrate all nve/sphere");
   line("# x = X sin(2 pi t / T) along the excitation from t = 0 of the run.");
   line("fix shake all move/mesh mesh cad wiggle amplitude " + vec(e.amplitude * dir) + " period " +
        g17(1.0 / e.frequencyHz));
+  line("# One step of the mesh alone (no integrator yet): a run's set-up sees the mesh's velocity of the");
+  line("# last step, which is 0 before any step. The particles start shifted by this step's " + vec(preStep) +
+       " m.");
+  line("run 1");
+  line("reset_timestep 0");
+  line("fix integrate all nve/sphere");
   line("# The container's force on the bed along the excitation: minus the particles' force on the mesh.");
   line("variable bedforce equal -(f_cad[1]*" + g17(dir.x()) + "+f_cad[2]*" + g17(dir.y()) + "+f_cad[3]*" +
        g17(dir.z()) + ")");

@@ -118,8 +118,16 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   const double omega = 2 * std::numbers::pi * 40.0, X = 9.81 / (omega * omega), V = X * omega;
   // 40 Hz at dt = 1e-6 s: 25000 steps per period, 25 periods in one run.
   EXPECT_EQ(numbersAfter(in, "timestep "), std::vector<double>{1e-6});
-  EXPECT_EQ(numbersAfter(in, "run "), std::vector<double>{625000});
-  EXPECT_EQ(in.find("\nrun ", in.find("\nrun ") + 1), std::string::npos) << "more than one run command";
+  // One step of the mesh alone, then all periods in one run with the integrator.
+  const std::size_t preRun = in.find("\nrun 1\nreset_timestep 0\nfix integrate all nve/sphere\n");
+  ASSERT_NE(preRun, std::string::npos) << in;
+  EXPECT_EQ(in.find("fix integrate"), preRun + std::string("\nrun 1\nreset_timestep 0\n").size())
+      << "the integrator must not run in the mesh's step";
+  EXPECT_LT(in.find("fix shake"), preRun);
+  const std::size_t mainRun = in.find("\nrun ", preRun + 1);
+  ASSERT_NE(mainRun, std::string::npos);
+  EXPECT_EQ(numbersAfter(in.substr(mainRun + 1), "run "), std::vector<double>{625000});
+  EXPECT_EQ(in.find("\nrun ", mainRun + 1), std::string::npos) << "more than two run commands";
   const std::vector<double> wiggle = numbersAfter(in, "fix shake all move/mesh mesh cad wiggle amplitude ");
   ASSERT_EQ(wiggle.size(), 4u);
   EXPECT_NEAR(wiggle[0], X, 1e-12 * X);
@@ -147,7 +155,9 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   EXPECT_NE(in.find("variable bedforce equal -(f_cad[1]*1+f_cad[2]*0+f_cad[3]*0)"), std::string::npos);
   EXPECT_NE(in.find("hard_particles yes"), std::string::npos);
 
-  // The data file: the state's spheres, with the container's velocity V at t = 0 added along x.
+  // The data file: the state's spheres, shifted by the mesh's step alone (V cos(Omega dt) dt along x), with
+  // the container's velocity V at t = 0 added along x.
+  const double shift = V * std::cos(omega * 1e-6) * 1e-6;
   std::istringstream data(slurp(out / "particles.data"));
   std::string line;
   double mass = 0;
@@ -166,8 +176,9 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
       const auto& r = state.rows[static_cast<std::size_t>(atoms++)];
       EXPECT_EQ(v[1], 1);
       mass += v[3] * std::numbers::pi * v[2] * v[2] * v[2] / 6.0;
-      for (int k = 0; k < 3; ++k)
-        EXPECT_EQ(v[static_cast<std::size_t>(4 + k)], r[static_cast<std::size_t>(3 + k)]);
+      EXPECT_NEAR(v[4], r[3] + shift, 1e-17);
+      EXPECT_EQ(v[5], r[4]);
+      EXPECT_EQ(v[6], r[5]);
     } else if (section == "Velocities" && v.size() == 7) {
       const auto& r = state.rows[static_cast<std::size_t>(velocities++)];
       EXPECT_NEAR(v[1], r[6] + V, 1e-15);
