@@ -74,6 +74,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
 
   r.threads = sys.threads();
   const long perPeriod = r.timeStep.stepsPerPeriod;
+  const auto loopStart = std::chrono::steady_clock::now();
   sys.run(perPeriod * s.simulation.discardPeriods);
 
   r.measuredPeriods = s.simulation.periods - s.simulation.discardPeriods;
@@ -112,6 +113,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
     if (recorder) recorder->afterStep(sys, static_cast<long>(done));
   }
   if (recorder) recorder->end();
+  r.stepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
   const EnergyTotals t1 = sys.energyTotals();
   const EnergyState s1 = sys.energyState();
 

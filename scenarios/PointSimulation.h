@@ -22,7 +22,8 @@ struct PointResult {
   double ledgerResidualRatio = 0; // |residual| / dissipated
   TimeStepChoice timeStep;
   long steps = 0;
-  double wallSeconds = 0;
+  double wallSeconds = 0; // the whole point: set-up, steps, analysis
+  double stepSeconds = 0; // of that, the step loop (discarded and measured periods, with any recording)
   long contactEvaluations = 0, dampingCaps = 0, broadphaseRebuilds = 0;
   int threads = 1;             // of the step loop
   MotionModeResult motionMode; // from the bed at the container's x = 0 crossings of the measured window

@@ -231,9 +231,11 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
       say, "  energy balance: container work %.5g J = dE %.3g J + dissipated %.5g J, residual %.3g %%\n",
       r.balance.containerWork, r.balance.deltaEnergy, r.balance.dissipated(), 100.0 * r.ledgerResidualRatio);
   std::fprintf(say,
-               "  %ld steps in %.3g s (%.3g us per step), %ld contact evaluations, %ld broadphase rebuilds",
-               r.steps, r.wallSeconds, 1e6 * r.wallSeconds / static_cast<double>(r.steps),
-               r.contactEvaluations, r.broadphaseRebuilds);
+               "  %ld steps in %.3g s (%.3g us per step; the step loop alone %.3g s, %.3g us per step), %ld "
+               "contact evaluations, %ld broadphase rebuilds",
+               r.steps, r.wallSeconds, 1e6 * r.wallSeconds / static_cast<double>(r.steps), r.stepSeconds,
+               1e6 * r.stepSeconds / static_cast<double>(r.steps), r.contactEvaluations,
+               r.broadphaseRebuilds);
   if (r.dampingCaps > 0)
     std::fprintf(say, ", damping capped for stability in %ld evaluations", r.dampingCaps);
   std::fprintf(say, "\n");
@@ -245,6 +247,7 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
   if (o.json) {
     JsonLine j = pointJson(record);
     j.number("speed_amplitude_m_s", r.speedAmplitude)
+        .number("step_s", r.stepSeconds)
         .number("p_diss_W", r.metrics.pDiss)
         .number("p_max_W", r.metrics.pMax)
         .number("e_diss_rad_J", r.metrics.eDissPerRad)

@@ -58,6 +58,9 @@ TEST(BaselineRun, EnergyBalanceClosesAndComplexPowerMatchesLedger) {
   EXPECT_EQ(r.timeStep.stepsPerPeriod * 25, r.steps);
   // Two x = 0 crossings per measured period feed the motion-mode classifier.
   EXPECT_EQ(r.modeSnapshots, 2 * 20);
+  // The step loop is part of the point's time (set-up and analysis are the rest).
+  EXPECT_GT(r.stepSeconds, 0.0);
+  EXPECT_LE(r.stepSeconds, r.wallSeconds);
 }
 
 // The other normal laws on the same bed: each closes its own ledger (its stored energy is its own: 2/5 k

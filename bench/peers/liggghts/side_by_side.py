@@ -199,19 +199,22 @@ def main():
                 "pdamp_eta_star": p["eta_star"], "liggghts_eta_star": m["eta_star"],
                 "pdamp_m_eff_ratio": p["m_eff_ratio"], "liggghts_m_eff_ratio": m["m_eff_ratio"],
                 "pdamp_us_per_step": 1e6 * p["wall_s"] / p["steps"],
+                "pdamp_loop_us_per_step": 1e6 * p["step_s"] / p["steps"],
                 "liggghts_us_per_step": 1e6 * lt / lsteps,
                 "pdamp_cpu_us_per_step": 1e6 * pcpu / p["steps"],
                 "liggghts_cpu_us_per_step": 1e6 * lcpu / lsteps,
                 "pdamp_motion_mode": p["motion_mode"],
             }
             row["wall_ratio"] = row["liggghts_us_per_step"] / row["pdamp_us_per_step"]
+            row["loop_ratio"] = row["liggghts_us_per_step"] / row["pdamp_loop_us_per_step"]
             row["cpu_ratio"] = row["liggghts_cpu_us_per_step"] / row["pdamp_cpu_us_per_step"]
             rows.append(row)
             print("f = %g Hz, Gamma = %g, seed %d: eta* pdamp %.4f LIGGGHTS %.4f; m_eff/m_bed %.4f / %.4f; "
-                  "us per step %.2f / %.2f (x%.1f; CPU x%.1f)" % (
+                  "us per step %.2f / %.2f (x%.1f; CPU x%.1f; pdamp's loop alone %.2f, x%.1f)" % (
                       f, gamma, seed, row["pdamp_eta_star"], row["liggghts_eta_star"], row["pdamp_m_eff_ratio"],
                       row["liggghts_m_eff_ratio"], row["pdamp_us_per_step"], row["liggghts_us_per_step"],
-                      row["wall_ratio"], row["cpu_ratio"]), flush=True)
+                      row["wall_ratio"], row["cpu_ratio"], row["pdamp_loop_us_per_step"], row["loop_ratio"]),
+                  flush=True)
 
     trajectory = None
     if not args.no_trajectory:
@@ -226,8 +229,9 @@ def main():
             f.write(",".join(str(r[k]) for k in keys) + "\n")
 
     lines = ["| f [Hz] | Gamma | beds | eta* pdamp | eta* LIGGGHTS | paired diff. mean (max) | t | m_eff/m_bed pdamp | "
-             "m_eff/m_bed LIGGGHTS | us/step pdamp | us/step LIGGGHTS | LIGGGHTS/pdamp | CPU LIGGGHTS/pdamp |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "m_eff/m_bed LIGGGHTS | us/step pdamp | us/step LIGGGHTS | LIGGGHTS/pdamp | CPU LIGGGHTS/pdamp | "
+             "pdamp's loop alone: us/step, LIGGGHTS/pdamp |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for f, gamma in points:
         rs = [r for r in rows if r["frequency_hz"] == f and r["gamma"] == gamma]
         ep, el = stats([r["pdamp_eta_star"] for r in rs]), stats([r["liggghts_eta_star"] for r in rs])
@@ -241,14 +245,17 @@ def main():
         tl = statistics.median([r["liggghts_us_per_step"] for r in rs])
         ratio = statistics.median([r["wall_ratio"] for r in rs])
         cpu_ratio = statistics.median([r["cpu_ratio"] for r in rs])
+        tloop = statistics.median([r["pdamp_loop_us_per_step"] for r in rs])
+        loop_ratio = statistics.median([r["loop_ratio"] for r in rs])
         lines.append("| %g | %g | %d | %.4f ± %.4f | %.4f ± %.4f | %+.2f %% (%+.2f %%) | %.2f | %.3f ± %.3f | "
-                     "%.3f ± %.3f | %.2f | %.2f | %.1f | %.1f |" % (
+                     "%.3f ± %.3f | %.2f | %.2f | %.1f | %.1f | %.2f, %.1f |" % (
                          f, gamma, len(rs), ep[0], ep[1], el[0], el[1], 100 * diff, 100 * worst, t, mp[0], mp[1],
-                         ml[0], ml[1], tp, tl, ratio, cpu_ratio))
+                         ml[0], ml[1], tp, tl, ratio, cpu_ratio, tloop, loop_ratio))
     note = ("\nmean ± sample standard deviation over the beds (seeds 1..%d); paired difference: LIGGGHTS/pdamp - 1 "
             "of eta* from the same bed, averaged (and the largest); t: Welch's t of the two means (difference over its "
             "standard error; |t| < 2: within the ensembles' spread); time per step: median over the beds (pdamp: whole point incl. "
-            "analysis; LIGGGHTS: its 'Loop time', run without the per-step force file); ratio: median of the "
+            "analysis; LIGGGHTS: its 'Loop time', run without the per-step force file; pdamp's loop alone: its step loop, "
+            "like LIGGGHTS's Loop time without set-up and analysis); ratio: median of the "
             "per-bed ratios, each measured back to back; CPU: the same with the processes' CPU time (user + system, "
             "whole process), which a shared machine inflates less than the wall time.\n" % args.seeds)
     if trajectory:
