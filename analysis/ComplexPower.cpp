@@ -114,18 +114,20 @@ PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span
                      std::to_string(n) + " samples)");
   }
   const std::size_t periods = total / n;
-  if (2 * periods > static_cast<std::size_t>(INT_MAX) || n > static_cast<std::size_t>(INT_MAX)) {
-    throw InputError("complexPower: " + std::to_string(total) +
-                     " samples exceed FFTW's int counts; use fewer periods or SingleBinProjector");
+  // FFTW counts in int: the transforms, their length and the output stride (n / 2 + 1 complex values).
+  if (periods > static_cast<std::size_t>(INT_MAX) || n > static_cast<std::size_t>(INT_MAX) - 2) {
+    throw InputError("complexPower: " + std::to_string(periods) + " periods of " + std::to_string(n) +
+                     " steps exceed FFTW's int counts; use a larger dt or SingleBinProjector");
   }
   checkFinite(force, "force");
   checkFinite(velocity, "velocity");
 
   // Every period of a signal is one transform of a single batched plan. Bin 1 of a period is its
   // fundamental, and the window's bin M is the sum of the periods' bins 1 (e^{-2 pi i M k / N} =
-  // e^{-2 pi i (k mod n) / n} when N = M n), so one pass gives both. Short transforms stay in cache, and one
-  // plan replaces a plan per period. FFTW_ESTIMATE plans without touching the arrays, and an out-of-place
-  // r2c transform leaves its input as it was, so the plan reads the caller's samples in place.
+  // e^{-2 pi i (k mod n) / n} when N = M n), so one pass gives both, with one plan instead of one per
+  // period and no copy of the samples: FFTW_ESTIMATE plans without touching the arrays, and with
+  // FFTW_PRESERVE_INPUT (an out-of-place r2c transform's default) FFTW refuses to plan rather than write
+  // to its input, so the plan reads the caller's samples in place.
   const std::size_t bins = n / 2 + 1;
   const std::unique_ptr<fftw_complex[], decltype(&fftw_free)> out(fftw_alloc_complex(periods * bins),
                                                                   &fftw_free);
@@ -136,7 +138,8 @@ PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span
   auto makePlan = [&](double* in) {
     std::lock_guard<std::mutex> lock(fftwPlannerMutex());
     PlanPtr plan(fftw_plan_many_dft_r2c(1, &length, static_cast<int>(periods), in, nullptr, 1, length,
-                                        out.get(), nullptr, 1, static_cast<int>(bins), FFTW_ESTIMATE));
+                                        out.get(), nullptr, 1, static_cast<int>(bins),
+                                        FFTW_ESTIMATE | FFTW_PRESERVE_INPUT));
     if (!plan)
       throw NumericalError("complexPower: FFTW could not plan " + std::to_string(periods) +
                            " r2c transforms of length " + std::to_string(n));

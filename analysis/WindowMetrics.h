@@ -20,7 +20,8 @@ struct WindowMetrics {
 // force: the container's force on the bed along the excitation (ComplexPower.h), velocity: the container's
 // velocity along it, both sampled at tStart + k dt over whole periods of `stepsPerPeriod` steps.
 // speedAmplitude V, bedMass and containerMass as for damperMetrics. Throws what complexPower and
-// damperMetrics throw.
+// damperMetrics throw, and InputError when omega dt makes a period another number of steps than
+// stepsPerPeriod.
 WindowMetrics windowMetrics(std::span<const double> force, std::span<const double> velocity, double dt,
                             double omega, double tStart, long stepsPerPeriod, double speedAmplitude,
                             double bedMass, double containerMass);

@@ -81,8 +81,9 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   // on the baseline bed, which the first half kick turns into -8e-5 m/s of the bed's speed (0.2 % of V),
   // undone by friction over about 60 steps. The deck therefore moves the mesh one step with the particles
   // frozen (no integrator), the mesh's velocity stays set for the set-up of the main run, and the particles
-  // start shifted by that step's displacement, so that the container-frame state is pdamp's.
-  const Vec3 preStep = std::cos(omega * d.timeStep.dt) * d.timeStep.dt * startVelocity;
+  // start shifted by that step's displacement (wiggle places the mesh at X sin(Omega dt)), so that the
+  // container-frame state is pdamp's.
+  const Vec3 preStep = std::sin(omega * d.timeStep.dt) * e.amplitude * dir;
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
   // type even when a particle group shares the material.

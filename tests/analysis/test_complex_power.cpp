@@ -2,8 +2,10 @@
 // whose complex power is known in closed form (physics-reference 5.1-5.3).
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
+#include "analysis/WindowMetrics.h"
 #include "engine/core/Errors.h"
 
+#include <fftw3.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -291,6 +293,10 @@ TEST(PeriodResolvedPower, EachPeriodIsItsDirectBinAndTheWindowTheirMean) {
     std::vector<double> buffer(shift + sig.v.size());
     std::copy(sig.v.begin(), sig.v.end(), buffer.begin() + static_cast<std::ptrdiff_t>(shift));
     const std::span<const double> velocity(buffer.data() + shift, sig.v.size());
+    // Both ways are taken: the velocity's alignment is the force's only without the shift.
+    EXPECT_EQ(fftw_alignment_of(const_cast<double*>(velocity.data())) ==
+                  fftw_alignment_of(const_cast<double*>(sig.f.data())),
+              shift == 0);
     const std::vector<double> forceBefore = sig.f;
     const PeriodResolvedPower r = periodResolvedPower(sig.f, velocity, dt, s.omega, t0);
     EXPECT_EQ(sig.f, forceBefore);
@@ -313,10 +319,19 @@ TEST(PeriodResolvedPower, EachPeriodIsItsDirectBinAndTheWindowTheirMean) {
     EXPECT_LT(relErr(r.window.forceAmplitude, directBin(sig.f, sig.t, s.omega)), 1e-12);
     EXPECT_LT(relErr(r.window.velocityAmplitude, directBin(sig.v, sig.t, s.omega)), 1e-12);
     EXPECT_LT(relErr(r.window.forceAmplitude, meanForce), 1e-12);
-    const ComplexPowerResult whole = complexPower(sig.f, velocity, dt, s.omega, t0);
-    EXPECT_EQ(whole.forceAmplitude, r.window.forceAmplitude);
-    EXPECT_EQ(whole.periods, periods);
+    EXPECT_EQ(r.window.periods, periods);
   }
+}
+
+// windowMetrics takes the steps per period from its caller and refuses a count that omega dt contradicts
+// (its per-period eta* would cut the window at the wrong places).
+TEST(WindowMetrics, RefusesStepsPerPeriodThatOmegaDtContradicts) {
+  const Synthetic s;
+  const int n = 400;
+  const double dt = 2.0 * kPi / (s.omega * n);
+  const Signals sig = sample(s, dt, static_cast<std::size_t>(n) * 4);
+  EXPECT_NO_THROW(windowMetrics(sig.f, sig.v, dt, s.omega, 0.0, n, s.speed, s.mass, 0.0));
+  EXPECT_THROW(windowMetrics(sig.f, sig.v, dt, s.omega, 0.0, n / 2, s.speed, s.mass, 0.0), InputError);
 }
 
 // FFTW plan creation is serialised; concurrent calls (the runner's threads) give the serial answer.

@@ -121,8 +121,10 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   // One step of the mesh alone, then all periods in one run with the integrator.
   const std::size_t preRun = in.find("\nrun 1\nreset_timestep 0\nfix integrate all nve/sphere\n");
   ASSERT_NE(preRun, std::string::npos) << in;
-  EXPECT_EQ(in.find("fix integrate"), preRun + std::string("\nrun 1\nreset_timestep 0\n").size())
+  EXPECT_EQ(in.find("nve/sphere"),
+            in.find("fix integrate all nve/sphere", preRun) + std::string("fix integrate all ").size())
       << "the integrator must not run in the mesh's step";
+  EXPECT_GT(in.find("ave/time"), preRun) << "the force file must count the steps from the reset";
   EXPECT_LT(in.find("fix shake"), preRun);
   const std::size_t mainRun = in.find("\nrun ", preRun + 1);
   ASSERT_NE(mainRun, std::string::npos);
@@ -155,9 +157,9 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   EXPECT_NE(in.find("variable bedforce equal -(f_cad[1]*1+f_cad[2]*0+f_cad[3]*0)"), std::string::npos);
   EXPECT_NE(in.find("hard_particles yes"), std::string::npos);
 
-  // The data file: the state's spheres, shifted by the mesh's step alone (V cos(Omega dt) dt along x), with
+  // The data file: the state's spheres, shifted by the mesh's step alone (to X sin(Omega dt) along x), with
   // the container's velocity V at t = 0 added along x.
-  const double shift = V * std::cos(omega * 1e-6) * 1e-6;
+  const double shift = X * std::sin(omega * 1e-6);
   std::istringstream data(slurp(out / "particles.data"));
   std::string line;
   double mass = 0;
