@@ -49,37 +49,47 @@ double jsonNumber(const std::string& json, const std::string& key) {
   return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
 }
 
-TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
-  if (shell("command -v liggghts > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "LIGGGHTS is not installed (apt-get install liggghts; bench/peers/liggghts/run.sh "
-                    "installs it)";
-  const fs::path dir = fs::path(PDAMP_BINARY_DIR) / "test-liggghts-peer";
+bool liggghtsMissing() {
+  return shell("command -v liggghts > /dev/null 2>&1") != 0;
+}
+#define SKIP_WITHOUT_LIGGGHTS()                                                                              \
+  if (liggghtsMissing())                                                                                     \
+  GTEST_SKIP()                                                                                               \
+      << "LIGGGHTS is not installed (apt-get install liggghts; bench/peers/liggghts/run.sh installs it)"
+
+// A fresh directory under the build tree with the one-sphere state file (container frame, at rest on the
+// floor unless v and w say otherwise).
+fs::path sphereState(const std::string& name, double x, double vx, double wy) {
+  const fs::path dir = fs::path(PDAMP_BINARY_DIR) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const double omega = 2 * std::numbers::pi * 40.0, V = 9.81 / omega, r = 0.005;
-  {
-    std::ofstream state(dir / "state.csv");
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "0,%.17g,7800,0,0,%.17g,%.17g,0,0,0,%.17g,0\n", r, -0.02 + r,
-                  -5.0 / 7.0 * V, -5.0 / 7.0 * V / r);
-    state << "id,radius,density,x,y,z,vx,vy,vz,wx,wy,wz\n" << buf;
-  }
-  const std::string set = " --set particles.0.count=1 --set contact.friction.mu=0.5"
-                          " --set excitation.frequency_hz=40 --set excitation.gamma=1"
-                          " --set simulation.periods=10 --set simulation.discard_periods=4";
+  std::ofstream state(dir / "state.csv");
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "0,0.005,7800,%.17g,0,%.17g,%.17g,0,0,0,%.17g,0\n", x, -0.02 + 0.005, vx,
+                wy);
+  state << "id,radius,density,x,y,z,vx,vy,vz,wx,wy,wz\n" << buf;
+  return dir;
+}
+
+// LIGGGHTS runs the deck `pdamp liggghts` writes for `scenario` from dir/state.csv with the overrides `set`;
+// `pdamp metrics` analyses its force as `pdamp run` does its own. Returns that JSON line.
+std::string liggghtsMetrics(const fs::path& dir, const std::string& scenario, const std::string& set) {
   const fs::path deck = dir / "deck";
-  ASSERT_EQ(shell(kPdamp + " liggghts " + kBaseline + " " + deck.string() + " --state " +
+  EXPECT_EQ(shell(kPdamp + " liggghts " + scenario + " " + deck.string() + " --state " +
                   (dir / "state.csv").string() + set + " > " + (dir / "deck.log").string() + " 2>&1"),
             0)
       << slurp(dir / "deck.log");
-  ASSERT_EQ(shell("cd " + deck.string() + " && liggghts -in in.liggghts -log log.liggghts > screen.txt 2>&1"),
+  EXPECT_EQ(shell("cd " + deck.string() + " && liggghts -in in.liggghts -log log.liggghts > screen.txt 2>&1"),
             0)
       << slurp(deck / "screen.txt");
 
   // fix ave/time's step column as time = step * dt, the deck's dt.
   const std::string in = slurp(deck / "in.liggghts");
   const auto at = in.find("\ntimestep ");
-  ASSERT_NE(at, std::string::npos);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no timestep in the deck";
+    return "";
+  }
   const double dt = std::strtod(in.c_str() + at + 10, nullptr);
   {
     std::ifstream force(deck / "force.txt");
@@ -98,13 +108,34 @@ TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
       csv << t << "," << f << "\n";
       ++rows;
     }
-    ASSERT_GT(rows, 0);
+    EXPECT_GT(rows, 0);
   }
-  ASSERT_EQ(shell(kPdamp + " metrics " + kBaseline + " " + (deck / "force.csv").string() + " --json" + set +
+  EXPECT_EQ(shell(kPdamp + " metrics " + scenario + " " + (deck / "force.csv").string() + " --json" + set +
                   " > " + (dir / "metrics.json").string() + " 2>&1"),
             0)
       << slurp(dir / "metrics.json");
-  const std::string json = slurp(dir / "metrics.json");
+  return slurp(dir / "metrics.json");
+}
+
+// pdamp from the same state file, with LIGGGHTS's contact law (the side by side's scenario).
+std::string pdampMetrics(const fs::path& dir, const std::string& set) {
+  const std::string lig = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
+  EXPECT_EQ(shell(kPdamp + " run " + lig + " --json --out " + (dir / "pdamp.h5").string() +
+                  " --set initial_state.file=" + (dir / "state.csv").string() + set + " > " +
+                  (dir / "pdamp.json").string() + " 2> " + (dir / "pdamp.log").string()),
+            0)
+      << slurp(dir / "pdamp.log");
+  return slurp(dir / "pdamp.json");
+}
+
+TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
+  SKIP_WITHOUT_LIGGGHTS();
+  const double omega = 2 * std::numbers::pi * 40.0, V = 9.81 / omega, r = 0.005;
+  const fs::path dir = sphereState("test-liggghts-peer", 0.0, -5.0 / 7.0 * V, -5.0 / 7.0 * V / r);
+  const std::string set = " --set particles.0.count=1 --set contact.friction.mu=0.5"
+                          " --set excitation.frequency_hz=40 --set excitation.gamma=1"
+                          " --set simulation.periods=10 --set simulation.discard_periods=4";
+  const std::string json = liggghtsMetrics(dir, kBaseline, set);
   // The tangential spring's compliance shifts the coupled mass by about (f / f_t)^2, f_t the sphere's
   // frequency on that spring (kHz): well under 0.1 %. Measured: 0.28573 (2/7 = 0.285714).
   EXPECT_NEAR(jsonNumber(json, "m_eff_ratio"), 2.0 / 7.0, 1e-3 * 2.0 / 7.0) << json;
@@ -114,16 +145,34 @@ TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
 
   // pdamp with LIGGGHTS's contact law from the same state: the same physics (measured 0.285731 against
   // LIGGGHTS's 0.285732).
-  const std::string lig = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
-  ASSERT_EQ(shell(kPdamp + " run " + lig + " --json --out " + (dir / "pdamp.h5").string() +
-                  " --set initial_state.file=" + (dir / "state.csv").string() + set + " > " +
-                  (dir / "pdamp.json").string() + " 2> " + (dir / "pdamp.log").string()),
-            0)
-      << slurp(dir / "pdamp.log");
-  const std::string p = slurp(dir / "pdamp.json");
+  const std::string p = pdampMetrics(dir, set);
   EXPECT_NEAR(jsonNumber(p, "m_eff_ratio"), 2.0 / 7.0, 1e-3 * 2.0 / 7.0) << p;
   EXPECT_LT(std::abs(jsonNumber(p, "eta_star")), 2e-3) << p;
   EXPECT_NEAR(jsonNumber(p, "m_eff_ratio"), jsonNumber(json, "m_eff_ratio"), 1e-4) << p << json;
+}
+
+// The side by side's periodic point: the scene's 40 Hz, Gamma = 1 with one sphere, mu = 0.1, all 25
+// periods. Once its start has passed (within the discarded periods) the sphere slides all the time, the
+// friction force turning round twice a period, where the two codes' tangential springs act; its
+// response is periodic (the same eta* to 9 digits from any start on the floor), so the two codes must agree
+// closely from the same start (target: eta* within 2 %). Measured: eta* 0.10670 (LIGGGHTS) against
+// 0.10675 (pdamp), m_eff 0.06947 against 0.06940; the rigid Coulomb model gives 0.10637 and 0.06997
+// (tests/scenarios/test_shaken_sphere.cpp). It starts at rest on the floor 10 mm behind the centre: its
+// centre drifts by 5/7 V on average, 17.5 mm over the run, clear of the far wall.
+TEST(LiggghtsPeer, ASlidingSphereAgreesWithinTwoPercentAtThePeriodicPoint) {
+  SKIP_WITHOUT_LIGGGHTS();
+  const fs::path dir = sphereState("test-liggghts-peer-sliding", -0.01, 0.0, 0.0);
+  const std::string lig = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
+  const std::string set =
+      " --set particles.0.count=1 --set excitation.frequency_hz=40 --set excitation.gamma=1";
+  const std::string json = liggghtsMetrics(dir, lig, set);
+  const std::string p = pdampMetrics(dir, set);
+  EXPECT_NEAR(jsonNumber(json, "eta_star") / jsonNumber(p, "eta_star"), 1.0, 0.02) << p << json;
+  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / jsonNumber(p, "m_eff_ratio"), 1.0, 0.02) << p << json;
+  // Both against the rigid Coulomb model, which neither code's tangential spring quite is (see
+  // test_shaken_sphere.cpp): within 1 % and 2 %.
+  EXPECT_NEAR(jsonNumber(json, "eta_star") / 0.10637, 1.0, 0.01) << json;
+  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / 0.06997, 1.0, 0.02) << json;
 }
 
 } // namespace

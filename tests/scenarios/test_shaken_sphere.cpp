@@ -6,7 +6,8 @@
 // The rigid model: a sphere (I = 2/5 m r^2) on a floor with acceleration a_f = -Gamma g sin(Omega t). The
 // slip speed of the contact point over the floor, u = v - r w_y - v_f, obeys du/dt = 3.5 F/m - a_f. Sliding,
 // F = -mu m g sign(u); sticking (u = 0), F = m a_f / 3.5, possible while |a_f| <= 3.5 mu g. Below
-// Gamma = 3.5 mu the sphere rolls and m_eff = 2/7 m; above it, it slides part of each period.
+// Gamma = 3.5 mu the sphere rolls and m_eff = 2/7 m; above it, it slides for part of each period, and at
+// Gamma = 1 (once the start has passed) for all of it.
 #include "scenarios/ModelSetup.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/ScenarioLoader.h"
