@@ -1,6 +1,7 @@
 #include "engine/collision/Broadphase.h"
 
 #include "engine/core/Errors.h"
+#include "engine/core/WorkerPool.h"
 
 #include <BulletCollision/BroadphaseCollision/btAxisSweep3.h>
 
@@ -43,8 +44,9 @@ namespace pdamp {
 
 namespace {
 
-constexpr double kDriftFraction = 0.5; // d / s
-constexpr double kEpsRelative = 1e-9;  // rounding guard, relative to the Bullet world box
+constexpr double kDriftFraction = 0.5;    // d / s
+constexpr std::size_t kMovedChunk = 4096; // spheres per chunk of the threaded displacement check
+constexpr double kEpsRelative = 1e-9;     // rounding guard, relative to the Bullet world box
 
 btVector3 toBt(const Vec3& v) {
   return btVector3(v.x(), v.y(), v.z());
@@ -150,6 +152,8 @@ struct Broadphase::Impl {
 
   std::int64_t rebuilds = 0;
   std::int64_t proxyUpdates = 0;
+  WorkerPool* pool = nullptr;
+  std::vector<unsigned char> movedChunk; // the threaded displacement check: one flag per chunk
 
   int n() const { return static_cast<int>(radii.size()); }
 
@@ -297,9 +301,27 @@ bool Broadphase::update(std::span<const Vec3> positions) {
     return true;
   }
   // The per-step pass: one sweep, no branch per sphere (NaN counts as moved, so it reaches the full check).
+  auto movedIn = [&](std::size_t begin, std::size_t end) {
+    bool moved = false;
+    for (std::size_t i = begin; i < end; ++i)
+      moved |= !((positions[i] - m.ref[i]).squaredNorm() <= m.triggerSq);
+    return moved;
+  };
   bool moved = false;
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    moved |= !((positions[i] - m.ref[i]).squaredNorm() <= m.triggerSq);
+  const std::size_t n = positions.size();
+  if (m.pool && n > 2 * kMovedChunk) {
+    // At 10^5 spheres this pass streams 4.8 MB a step, serially a few per cent of a two-thread step.
+    const std::size_t chunks = (n + kMovedChunk - 1) / kMovedChunk;
+    m.movedChunk.assign(chunks, 0);
+    auto task = [&](int c) {
+      const std::size_t begin = static_cast<std::size_t>(c) * kMovedChunk;
+      m.movedChunk[static_cast<std::size_t>(c)] = movedIn(begin, std::min(n, begin + kMovedChunk));
+    };
+    m.pool->run(static_cast<int>(chunks), task);
+    for (const unsigned char c : m.movedChunk) moved |= c != 0;
+  } else {
+    moved = movedIn(0, n);
+  }
   // A sphere can leave [lower, upper] without moving s/2 only if it was within s/2 of a face at the last
   // rebuild; those few (usually none: centres keep a radius from the container walls) are checked every step.
   for (int i : m.nearWall) {
@@ -309,6 +331,10 @@ bool Broadphase::update(std::span<const Vec3> positions) {
   m.throwIfOutside(positions); // before any state changes
   m.rebuild(positions);
   return true;
+}
+
+void Broadphase::setPool(WorkerPool* pool) {
+  impl_->pool = pool;
 }
 
 std::span<const Broadphase::IndexPair> Broadphase::pairs() const {

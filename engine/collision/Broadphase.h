@@ -22,6 +22,8 @@
 
 namespace pdamp {
 
+class WorkerPool;
+
 class Broadphase {
 public:
   using IndexPair = std::pair<int, int>; // (i, j) with i < j
@@ -45,6 +47,10 @@ public:
   // rebuilt. Throws NumericalError, before changing any state, if a centre is outside [worldLower,
   // worldUpper] or not finite (a particle escaped the container); InputError if positions.size() != size().
   bool update(std::span<const Vec3> positions);
+
+  // Runs the per-step displacement check of update() in chunks on `pool` (nullptr: on the calling thread).
+  // Whether any sphere moved does not depend on the chunks, so neither does anything else.
+  void setPool(WorkerPool* pool);
 
   // The candidate pairs, valid until the next update().
   std::span<const IndexPair> pairs() const;

@@ -157,6 +157,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
   if (settings_.threads > 1 && static_cast<long>(n) >= settings_.parallelMinParticles) {
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
     integrator_->setPool(pool_.get());
+    broadphase_->setPool(pool_.get());
   }
 
   // Forces of the initial state seed the integrator's history; they are not part of any energy window.
@@ -1094,11 +1095,10 @@ EnergyState DemSystem::energyState() const {
   return s;
 }
 
-void DemSystem::checkFinite() const {
-  // A NaN or an infinity anywhere propagates into these sums; one pass over the positions is cheap next to
-  // the contacts. Two vector accumulators, so that the adds do not wait for each other.
-  const double* x = particles_.x.empty() ? nullptr : particles_.x[0].data();
-  const std::size_t m = 3 * particles_.size();
+namespace {
+// The sum of the doubles x[0 .. m): NaN or infinite if any of them is. Two vector accumulators, so that the
+// adds do not wait for each other.
+double finiteProbe(const double* x, std::size_t m) {
   lanes::Real acc0{}, acc1{};
   std::size_t k = 0;
   for (; k + 2 * lanes::kLanes <= m; k += 2 * lanes::kLanes) {
@@ -1111,6 +1111,32 @@ void DemSystem::checkFinite() const {
   double sum = 0.0;
   for (; k < m; ++k) sum += x[k];
   for (int l = 0; l < lanes::kLanes; ++l) sum += acc0[l] + acc1[l];
+  return sum;
+}
+constexpr std::size_t kFiniteChunk = 3 * 4096; // position components per chunk of the threaded check
+} // namespace
+
+void DemSystem::checkFinite() {
+  // A NaN or an infinity anywhere propagates into these sums; one pass over the positions is cheap next to
+  // the contacts, but at 10^5 spheres it streams 2.4 MB a step, so the threaded step splits it too (whether
+  // a sum is finite does not depend on the chunks).
+  const double* x = particles_.x.empty() ? nullptr : particles_.x[0].data();
+  const std::size_t m = 3 * particles_.size();
+  double sum = 0.0;
+  if (pool_ && m > 2 * kFiniteChunk) {
+    const std::size_t chunks = (m + kFiniteChunk - 1) / kFiniteChunk;
+    finiteChunks_.assign(chunks, 0);
+    auto task = [&](int c) {
+      const std::size_t begin = static_cast<std::size_t>(c) * kFiniteChunk;
+      finiteChunks_[static_cast<std::size_t>(c)] =
+          !std::isfinite(finiteProbe(x + begin, std::min(m - begin, kFiniteChunk)));
+    };
+    pool_->run(static_cast<int>(chunks), task);
+    for (const unsigned char b : finiteChunks_)
+      if (b != 0) sum = NAN;
+  } else {
+    sum = finiteProbe(x, m);
+  }
   if (!std::isfinite(sum)) {
     char buf[256];
     std::snprintf(

@@ -186,7 +186,7 @@ private:
   void computeForcesDispatch(double t);
   bool refreshPairs();
   void scaleDampingCaps();
-  void checkFinite() const;
+  void checkFinite();
   [[noreturn]] void overlapFailure(double overlap, double rStar, int i, int j, double t) const;
   [[noreturn]] void escapeFailure(int i, const Vec3& position, double t) const;
 
@@ -288,6 +288,7 @@ private:
   std::vector<int> secondBegin_;    // pairs (*, j) are secondPairs_[secondBegin_[j] ... secondBegin_[j + 1])
   std::vector<int> secondPairs_;    // pair indices by second particle, in pair order
   std::vector<WallSums> chunkSums_; // one per pair chunk, then one per particle chunk
+  std::vector<unsigned char> finiteChunks_; // checkFinite's threaded pass: 1 where a chunk is not finite
 };
 
 } // namespace pdamp

@@ -2,6 +2,7 @@
 // rebuild (checked against brute force, an independent method), stay lazy, and be deterministic.
 #include "engine/collision/Broadphase.h"
 #include "engine/core/Errors.h"
+#include "engine/core/WorkerPool.h"
 
 #include <gtest/gtest.h>
 
@@ -223,6 +224,30 @@ TEST(Broadphase, LazyWhenNothingMovesHalfASkin) {
   EXPECT_EQ(bp.proxyUpdates(), proxies + 1);
   // And the list is measured from the new positions: the same x again is no motion at all.
   EXPECT_FALSE(bp.update(x));
+}
+
+// With a pool the per-step displacement check runs in chunks of spheres: a sphere past s/2 in any chunk,
+// the last one included, must still trigger the rebuild, and nothing below s/2 may.
+TEST(Broadphase, ThreadedDisplacementCheckSeesEveryChunk) {
+  const double skin = 0.2e-3, r = 1e-3;
+  const int side = 22, n = side * side * side; // 10 648 spheres on a cubic lattice, 3 chunks of 4096
+  std::vector<double> radii(n, r);
+  std::vector<Vec3> x0;
+  for (int a = 0; a < side; ++a)
+    for (int b = 0; b < side; ++b)
+      for (int c = 0; c < side; ++c) x0.emplace_back(3e-3 * (a + 1), 3e-3 * (b + 1), 3e-3 * (c + 1));
+  WorkerPool pool(2);
+  for (const int moved : {0, 5000, n - 1}) {
+    Broadphase bp(radii, Vec3::Zero(), Vec3::Constant(3e-3 * (side + 1)), skin);
+    bp.setPool(&pool);
+    ASSERT_TRUE(bp.update(x0));
+    std::vector<Vec3> x = x0;
+    for (Vec3& p : x) p += 0.49 * skin * Vec3(1, 0, 0);
+    EXPECT_FALSE(bp.update(x)) << "sphere " << moved;
+    x[static_cast<std::size_t>(moved)] = x0[static_cast<std::size_t>(moved)] + 0.51 * skin * Vec3(0, 1, 0);
+    EXPECT_TRUE(bp.update(x)) << "sphere " << moved;
+    EXPECT_EQ(bp.rebuilds(), 2);
+  }
 }
 
 TEST(Broadphase, DeterministicAndIndependentOfInsertionOrder) {

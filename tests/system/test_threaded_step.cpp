@@ -3,6 +3,7 @@
 // container force on 1 (the serial loop), 2 and 3 threads, for every normal law, friction law and wall kind.
 // The same scene checks DemSystem::run, whose steps fuse the corrector with the next predictor, against
 // single steps.
+#include "engine/core/Errors.h"
 #include "engine/system/LatticeFill.h"
 #include "geometry/ProceduralMeshes.h"
 #include "tests/system/SceneHelpers.h"
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <string>
 
 namespace pdamp {
 namespace {
@@ -191,6 +193,46 @@ TEST(FusedRun, Gear5LiggghtsHistoryMatchesSteps) {
 
 TEST(FusedRun, VelocityVerletMatchesSteps) {
   checkFusedRun(FrictionModel::Sliding, NormalLaw::Gonthier, IntegratorChoice::VelocityVerlet);
+}
+
+// A run that fails must fail the same way on every thread count: the same error at the same step. The bed
+// is 9000 spheres, so every threaded pass (pairs, particles, displacement and finiteness checks) runs in
+// several chunks; only the spheres from 8000 on move, towards each other at 4 m/s, and with dt = 6e-5 s
+// (40 times the contact time's twentieth) their pairs overlap past the limit within a few steps: the
+// failure comes from a late chunk, where the threads' order of finishing differs from the serial order.
+std::string failure(int threads, long& steps) {
+  constexpr int kBig = 9000;
+  const double edge = 0.04 * std::cbrt(kBig / 58.0);
+  const LatticeFillResult fill = latticeFill(Vec3::Constant(0.5 * edge), kR, kBig, Vec3(0, 0, -1), 1);
+  ParticleSet p;
+  for (std::size_t i = 0; i < fill.sites.size(); ++i)
+    p.add(kR, 7800.0, 0, fill.sites[i], Vec3(0, 0, i < 8000 ? 0.0 : (i % 2 == 0 ? -2.0 : 2.0)));
+  DemSettings s;
+  s.friction = FrictionModel::Sliding;
+  s.mu = 0.1;
+  s.dt = 6e-5;
+  s.threads = threads;
+  s.parallelMinParticles = 1000;
+  DemSystem sys(std::move(p), test::steelOnAluminium(0.8), BoxWalls{Vec3::Constant(0.5 * edge)}, SineMotion(),
+                s);
+  steps = 0;
+  try {
+    for (; steps < 200; ++steps) sys.step();
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ThreadedStep, FailuresAreTheSerialOnes) {
+  long serialSteps = 0, threadedSteps = 0;
+  const std::string serial = failure(1, serialSteps);
+  ASSERT_FALSE(serial.empty()) << "dt = 6e-5 s must make this bed fail";
+  EXPECT_NE(serial.find("time step"), std::string::npos) << serial;
+  EXPECT_NE(serial.find("particles 8"), std::string::npos) << serial; // a pair of the moving spheres
+  const std::string threaded = failure(2, threadedSteps);
+  EXPECT_EQ(threaded, serial);
+  EXPECT_EQ(threadedSteps, serialSteps);
 }
 
 // Below the size threshold the threads would cost more than they save: the serial loop runs.
