@@ -1,4 +1,5 @@
 #include "engine/integrator/Gear5.h"
+#include "engine/integrator/ComponentPasses.h"
 
 #include "engine/core/WorkerPool.h"
 
@@ -36,12 +37,8 @@ void Gear5::setHigherDerivatives(std::size_t i, const Vec3& d3, const Vec3& d4, 
 
 namespace {
 // The Nordsieck updates act on every Cartesian component alike, so they run over flat arrays of 3N doubles
-// (std::vector<Vec3> is contiguous and unpadded), in free functions on raw pointers that the compiler
-// vectorises.
-double* flat(std::vector<Vec3>& v) {
-  return v.empty() ? nullptr : v[0].data();
-}
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be unpadded for the flat Gear loops");
+// (ComponentPasses.h), in free functions on raw pointers that the compiler vectorises.
+using passes::flat;
 
 // One component's updates. The loops below are made of them, so a fused corrector and predictor does the
 // same arithmetic as the two passes; once inlined, the values passed by reference stay in registers.
@@ -123,24 +120,6 @@ void Gear5::updateScales(const ParticleSet& p) {
   }
 }
 
-namespace {
-// Components per chunk of the threaded updates (a multiple of the vector width).
-constexpr std::size_t kComponentChunk = 8192;
-
-// Runs update(offset, count) over [0, m), in chunks on the pool if there is one.
-template <class Update> void forChunks(WorkerPool* pool, std::size_t m, Update update) {
-  if (!pool || m <= kComponentChunk) {
-    update(std::size_t{0}, m);
-    return;
-  }
-  auto task = [&](int c) {
-    const std::size_t begin = static_cast<std::size_t>(c) * kComponentChunk;
-    update(begin, std::min(kComponentChunk, m - begin));
-  };
-  pool->run(static_cast<int>((m + kComponentChunk - 1) / kComponentChunk), task);
-}
-} // namespace
-
 template <bool Correct, bool Predict> void Gear5::pass(ParticleSet& p) {
   const std::size_t m = 3 * p.size();
   double *x = flat(p.x), *v = flat(p.v), *w = flat(p.w);
@@ -150,7 +129,7 @@ template <bool Correct, bool Predict> void Gear5::pass(ParticleSet& p) {
   const double *as = accelScale_.data(), *ss = spinScale_.data();
   const double invDt = 1.0 / dt_;
   const bool rotation = rotation_;
-  forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
+  passes::forChunks(pool_, m, [=](std::size_t o, std::size_t count) {
     translationPass<Correct, Predict>(count, invDt, as + o, f + o, x + o, v + o, y1 + o, y2 + o, y3 + o,
                                       y4 + o, y5 + o);
     if (rotation)
