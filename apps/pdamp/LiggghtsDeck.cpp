@@ -82,7 +82,8 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   // undone by friction over about 60 steps. The deck therefore moves the mesh one step with the particles
   // frozen (no integrator), the mesh's velocity stays set for the set-up of the main run, and the particles
   // start shifted by that step's displacement (wiggle places the mesh at X sin(Omega dt)), so that the
-  // container-frame state is pdamp's.
+  // container-frame state is pdamp's. The mesh's clock goes on from that step: step j of the main run is
+  // pdamp's time (j + 1) dt, and its force is labelled so (bench/peers/liggghts/side_by_side.py).
   const Vec3 preStep = std::sin(omega * d.timeStep.dt) * e.amplitude * dir;
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
@@ -187,6 +188,7 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   line("# One step of the mesh alone (no integrator yet): a run's set-up sees the mesh's velocity of the");
   line("# last step, which is 0 before any step. The particles start shifted by this step's " + vec(preStep) +
        " m.");
+  line("# The mesh's clock goes on from that step: step j of the main run is pdamp's t = (j + 1) dt.");
   line("run 1");
   line("reset_timestep 0");
   line("fix integrate all nve/sphere");

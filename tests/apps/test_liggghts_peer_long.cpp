@@ -83,7 +83,8 @@ std::string liggghtsMetrics(const fs::path& dir, const std::string& scenario, co
             0)
       << slurp(deck / "screen.txt");
 
-  // fix ave/time's step column as time = step * dt, the deck's dt.
+  // fix ave/time's step column j as time = (j + 1) dt, the deck's dt: the deck's `run 1` has moved the mesh
+  // one step along the sine already, and its clock goes on from there.
   const std::string in = slurp(deck / "in.liggghts");
   const auto at = in.find("\ntimestep ");
   if (at == std::string::npos) {
@@ -104,7 +105,7 @@ std::string liggghtsMetrics(const fs::path& dir, const std::string& scenario, co
       std::string f;
       l >> step >> f;
       char t[64];
-      std::snprintf(t, sizeof t, "%.17g", static_cast<double>(step) * dt);
+      std::snprintf(t, sizeof t, "%.17g", static_cast<double>(step + 1) * dt);
       csv << t << "," << f << "\n";
       ++rows;
     }
@@ -153,13 +154,16 @@ TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
 
 // The side by side's periodic point: the scene's 40 Hz, Gamma = 1 with one sphere, mu = 0.1, all 25
 // periods. Once its start has passed (within the discarded periods) the sphere slides all the time, the
-// friction force turning round twice a period, where the two codes' tangential springs act; its
-// response is periodic (the same eta* to 9 digits from any start on the floor), so the two codes must agree
-// closely from the same start (target: eta* within 2 %). Measured: eta* 0.10670 (LIGGGHTS) against
-// 0.10675 (pdamp), m_eff 0.06947 against 0.06940; the rigid Coulomb model gives 0.10637 and 0.06997
-// (tests/scenarios/test_shaken_sphere.cpp). It starts at rest on the floor 10 mm behind the centre: its
-// centre drifts by 5/7 V on average, 17.5 mm over the run, clear of the far wall.
-TEST(LiggghtsPeer, ASlidingSphereAgreesWithinTwoPercentAtThePeriodicPoint) {
+// friction force turning round twice a period, where the two codes' tangential springs act; its response is
+// periodic (the same eta* to 9 digits from any start on the floor), so the two codes must agree closely from
+// the same start: the target is eta* within 2 %. Both run velocity Verlet, LIGGGHTS's integrator, the same
+// contact law and dt, so they agree much more closely: measured eta* 0.1067477 (LIGGGHTS) against
+// 0.1067475 (pdamp), m_eff 0.0693992 against 0.0693998, 1e-5 apart. A force series labelled one step off
+// (LIGGGHTS's step j is pdamp's t = (j + 1) dt) turns M_eff by Omega dt = 6.5e-4 rad: 4e-4 in eta*, 1e-3 in
+// m_eff, which the tolerance below catches. The rigid Coulomb model gives 0.10637 and 0.06997
+// (tests/scenarios/test_shaken_sphere.cpp). The sphere starts at rest on the floor 10 mm behind the centre:
+// its centre drifts by 5/7 V on average, 17.5 mm over the run, clear of the far wall.
+TEST(LiggghtsPeer, ASlidingSphereAgreesAtThePeriodicPoint) {
   SKIP_WITHOUT_LIGGGHTS();
   const fs::path dir = sphereState("test-liggghts-peer-sliding", -0.01, 0.0, 0.0);
   const std::string lig = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
@@ -167,8 +171,8 @@ TEST(LiggghtsPeer, ASlidingSphereAgreesWithinTwoPercentAtThePeriodicPoint) {
       " --set particles.0.count=1 --set excitation.frequency_hz=40 --set excitation.gamma=1";
   const std::string json = liggghtsMetrics(dir, lig, set);
   const std::string p = pdampMetrics(dir, set);
-  EXPECT_NEAR(jsonNumber(json, "eta_star") / jsonNumber(p, "eta_star"), 1.0, 0.02) << p << json;
-  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / jsonNumber(p, "m_eff_ratio"), 1.0, 0.02) << p << json;
+  EXPECT_NEAR(jsonNumber(json, "eta_star") / jsonNumber(p, "eta_star"), 1.0, 1e-4) << p << json;
+  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / jsonNumber(p, "m_eff_ratio"), 1.0, 2e-4) << p << json;
   // Both against the rigid Coulomb model, which neither code's tangential spring quite is (see
   // test_shaken_sphere.cpp): within 1 % and 2 %.
   EXPECT_NEAR(jsonNumber(json, "eta_star") / 0.10637, 1.0, 0.01) << json;

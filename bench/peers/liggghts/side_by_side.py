@@ -72,17 +72,20 @@ def liggghts_loop_time(log_text):
 
 
 def force_csv(deck_dir, dt):
-    """LIGGGHTS's fix ave/time file (step, bed force) as pdamp's series CSV (time_s, bed_force_N)."""
+    """LIGGGHTS's fix ave/time file (step, bed force) as pdamp's series CSV (time_s, bed_force_N).
+
+    Step j of the deck's main run is pdamp's time (j + 1) dt: the deck's one-step `run 1` has already moved
+    the mesh to X sin(Omega dt), and the mesh's clock goes on from there (README.md, "Start")."""
     src = os.path.join(deck_dir, "force.txt")
     dst = os.path.join(deck_dir, "force.csv")
     with open(src) as f, open(dst, "w") as out:
-        out.write("# LIGGGHTS bed force (minus fix mesh/surface/stress), time = step * dt\n")
+        out.write("# LIGGGHTS bed force (minus fix mesh/surface/stress), time = (step + 1) * dt\n")
         out.write("time_s,bed_force_N\n")
         for line in f:
             if line.startswith("#"):
                 continue
             step, force = line.split()
-            out.write("%.17g,%s\n" % (int(step) * dt, force))
+            out.write("%.17g,%s\n" % ((int(step) + 1) * dt, force))
     return dst
 
 
@@ -106,7 +109,7 @@ def trajectory_check(pdamp, lig, scenario, state, f, gamma, common, out):
         g = h["series/0000"]
         p = dict(zip(np.rint(g["t_s"][:] / dt).astype(int), g["container_force_N"][:]))
     data = np.loadtxt(os.path.join(deck, "force.txt"), comments="#")
-    l = dict(zip(data[:, 0].astype(int), data[:, 1]))
+    l = dict(zip(data[:, 0].astype(int) + 1, data[:, 1]))  # LIGGGHTS's step j is pdamp's step j + 1
     steps = sorted(set(p) & set(l))
     rows = []
     for k in range(16):
