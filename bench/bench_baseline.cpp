@@ -1,9 +1,9 @@
 // Whole-point benchmark of the paper's validation case (scenarios/baseline.yaml): wall time, steps, us per
 // step, ns per particle-step and per contact evaluation; median of 5 runs, for `dt: auto` and for a fixed
 // dt = 1e-6 s; then analytic against mesh walls; then the scene of the LIGGGHTS comparison
-// (bench/peers/liggghts/baseline_liggghts.yaml: liggghts-hertz with its history friction) at its three
-// points, interleaved. The settled bed is prepared once and excluded from the timings (a sweep reuses it
-// too).
+// (bench/peers/liggghts/baseline_liggghts.yaml: liggghts-hertz with its history friction, velocity Verlet) at
+// its three points, interleaved. The settled bed is prepared once and excluded from the timings (a sweep
+// reuses it too).
 //
 //   build/bench/bench_baseline [runs] [peer [F]]
 // `peer` runs the LIGGGHTS scene alone, `peer F` its point at F Hz alone (for profiling one point).
@@ -103,14 +103,15 @@ void peerScene(int runs, const std::string& only) {
     }
   }
   for (const Point& p : points)
-    std::printf(
-        "peer       %3s Hz, Gamma %2s: liggghts-hertz + history, %ld steps, %.1f contact evaluations per "
-        "step: %.3f us/step, %.1f ns/contact (median of %d interleaved runs)\n",
-        p.f, p.gamma, p.last.steps,
-        static_cast<double>(p.last.contactEvaluations) / static_cast<double>(p.last.steps), median(p.us),
-        1e3 * median(p.us) * static_cast<double>(p.last.steps) /
-            static_cast<double>(p.last.contactEvaluations),
-        runs);
+    std::printf("peer       %3s Hz, Gamma %2s: liggghts-hertz + history, verlet, %ld steps, %.1f contact "
+                "evaluations per "
+                "step: %.3f us/step, %.1f ns/contact (median of %d interleaved runs)\n",
+                p.f, p.gamma, p.last.steps,
+                static_cast<double>(p.last.contactEvaluations) / static_cast<double>(p.last.steps),
+                median(p.us),
+                1e3 * median(p.us) * static_cast<double>(p.last.steps) /
+                    static_cast<double>(p.last.contactEvaluations),
+                runs);
 }
 
 } // namespace
