@@ -104,8 +104,7 @@ void peerScene(int runs, const std::string& only) {
   }
   for (const Point& p : points)
     std::printf("peer       %3s Hz, Gamma %2s: liggghts-hertz + history, verlet, %ld steps, %.1f contact "
-                "evaluations per "
-                "step: %.3f us/step, %.1f ns/contact (median of %d interleaved runs)\n",
+                "evaluations per step: %.3f us/step, %.1f ns/contact (median of %d interleaved runs)\n",
                 p.f, p.gamma, p.last.steps,
                 static_cast<double>(p.last.contactEvaluations) / static_cast<double>(p.last.steps),
                 median(p.us),
