@@ -1,7 +1,7 @@
 #include "engine/collision/Broadphase.h"
 
+#include "engine/core/ChunkedAny.h"
 #include "engine/core/Errors.h"
-#include "engine/core/WorkerPool.h"
 
 #include <BulletCollision/BroadphaseCollision/btAxisSweep3.h>
 
@@ -307,21 +307,7 @@ bool Broadphase::update(std::span<const Vec3> positions) {
       moved |= !((positions[i] - m.ref[i]).squaredNorm() <= m.triggerSq);
     return moved;
   };
-  bool moved = false;
-  const std::size_t n = positions.size();
-  if (m.pool && n > 2 * kMovedChunk) {
-    // At 10^5 spheres this pass streams 4.8 MB a step, serially a few per cent of a two-thread step.
-    const std::size_t chunks = (n + kMovedChunk - 1) / kMovedChunk;
-    m.movedChunk.assign(chunks, 0);
-    auto task = [&](int c) {
-      const std::size_t begin = static_cast<std::size_t>(c) * kMovedChunk;
-      m.movedChunk[static_cast<std::size_t>(c)] = movedIn(begin, std::min(n, begin + kMovedChunk));
-    };
-    m.pool->run(static_cast<int>(chunks), task);
-    for (const unsigned char c : m.movedChunk) moved |= c != 0;
-  } else {
-    moved = movedIn(0, n);
-  }
+  const bool moved = anyChunk(m.pool, positions.size(), kMovedChunk, m.movedChunk, movedIn);
   // A sphere can leave [lower, upper] without moving s/2 only if it was within s/2 of a face at the last
   // rebuild; those few (usually none: centres keep a radius from the container walls) are checked every step.
   for (int i : m.nearWall) {

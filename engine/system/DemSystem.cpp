@@ -5,6 +5,7 @@
 #include "engine/contact/ContactLanes.h"
 #include "engine/contact/GonthierLaw.h"
 #include "engine/contact/HistoryFriction.h"
+#include "engine/core/ChunkedAny.h"
 #include "engine/core/Errors.h"
 #include "engine/core/WorkerPool.h"
 #include "engine/integrator/Gear5.h"
@@ -1122,22 +1123,11 @@ void DemSystem::checkFinite() {
   // a sum is finite does not depend on the chunks).
   const double* x = particles_.x.empty() ? nullptr : particles_.x[0].data();
   const std::size_t m = 3 * particles_.size();
-  double sum = 0.0;
-  if (pool_ && m > 2 * kFiniteChunk) {
-    const std::size_t chunks = (m + kFiniteChunk - 1) / kFiniteChunk;
-    finiteChunks_.assign(chunks, 0);
-    auto task = [&](int c) {
-      const std::size_t begin = static_cast<std::size_t>(c) * kFiniteChunk;
-      finiteChunks_[static_cast<std::size_t>(c)] =
-          !std::isfinite(finiteProbe(x + begin, std::min(m - begin, kFiniteChunk)));
-    };
-    pool_->run(static_cast<int>(chunks), task);
-    for (const unsigned char b : finiteChunks_)
-      if (b != 0) sum = NAN;
-  } else {
-    sum = finiteProbe(x, m);
-  }
-  if (!std::isfinite(sum)) {
+  const bool bad =
+      anyChunk(pool_.get(), m, kFiniteChunk, finiteChunks_, [&](std::size_t begin, std::size_t end) {
+        return !std::isfinite(finiteProbe(x + begin, end - begin));
+      });
+  if (bad) {
     char buf[256];
     std::snprintf(
         buf, sizeof buf,
