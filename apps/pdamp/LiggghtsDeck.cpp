@@ -1,6 +1,8 @@
 #include "apps/pdamp/LiggghtsDeck.h"
 
 #include "engine/core/Errors.h"
+#include "engine/system/DemSystem.h"
+#include "engine/system/Settler.h"
 
 #include <cmath>
 #include <cstdio>
@@ -40,6 +42,21 @@ double pairRestitution(const Scenario& s, const std::string& a, const std::strin
   return r.value;
 }
 
+// pdamp's first step of the point from `bed`, as simulatePoint takes it: the state at t = dt in the inertial
+// frame (the container then at X sin(Omega dt)). LIGGGHTS starts from it, so that the step j of its main run
+// is pdamp's step j + 1 in the particles' dynamics as well as in the drive's phase.
+ParticleSet stateAfterFirstStep(const Scenario& s, const ModelSetup& m, const BedState& bed, double dt) {
+  const ExcitationSpec& e = s.excitation;
+  DemSettings settings = m.settings;
+  settings.dt = dt;
+  settings.threads = 1;
+  const SineMotion motion(m.toContainer(e.direction), e.amplitude, 2.0 * std::numbers::pi * e.frequencyHz);
+  DemSystem sys(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
+                settings);
+  sys.step();
+  return sys.particles();
+}
+
 } // namespace
 
 void checkLiggghtsScene(const Scenario& s, const ModelSetup& m) {
@@ -75,16 +92,18 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   d.recordFromStep = n * s.simulation.discardPeriods;
   const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
   const Vec3 dir = m.toContainer(e.direction).normalized(); // pdamp simulates in the container's axes
-  const Vec3 startVelocity = e.amplitude * omega * dir;     // x = X sin(Omega t): at t = 0, v = V
   // LIGGGHTS sets the mesh's velocity in each step's move, not at a run's set-up, so the first force
   // evaluation of a run sees the walls at rest under a bed moving at V: at 40 Hz, Gamma 1 that is -23 N
   // on the baseline bed, which the first half kick turns into -8e-5 m/s of the bed's speed (0.2 % of V),
   // undone by friction over about 60 steps. The deck therefore moves the mesh one step with the particles
-  // frozen (no integrator), the mesh's velocity stays set for the set-up of the main run, and the particles
-  // start shifted by that step's displacement (wiggle places the mesh at X sin(Omega dt)), so that the
-  // container-frame state is pdamp's. The mesh's clock goes on from that step: step j of the main run is
-  // pdamp's time (j + 1) dt, and its force is labelled so (bench/peers/liggghts/side_by_side.py).
+  // frozen (no integrator), and the mesh's velocity stays set for the set-up of the main run. The mesh's
+  // clock goes on from that step: step j of the main run is pdamp's time (j + 1) dt, and its force is
+  // labelled so (bench/peers/liggghts/side_by_side.py). The particles therefore start from pdamp's state
+  // after its first step, at t = dt (the mesh then at X sin(Omega dt)): started from the state at t = 0,
+  // their own motion ran one step behind the drive (two spheres pressed together by 2e-7 m against a wall
+  // parted from pdamp's forces by 4e-2 of the rms force over the first eighth of a period).
   const Vec3 preStep = std::sin(omega * d.timeStep.dt) * e.amplitude * dir;
+  const ParticleSet start = stateAfterFirstStep(s, m, bed, d.timeStep.dt);
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
   // type even when a particle group shares the material.
@@ -121,10 +140,10 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   data += "Atoms\n\n"; // granular: id type diameter density x y z
   for (std::size_t i = 0; i < bed.size(); ++i)
     data += std::to_string(i + 1) + " " + std::to_string(bed.material[i] + 1) + " " +
-            g17(2.0 * bed.radius[i]) + " " + g17(bed.density[i]) + " " + vec(bed.x[i] + preStep) + "\n";
-  data += "\nVelocities\n\n"; // id vx vy vz wx wy wz: the bed co-moves with the container at t = 0
+            g17(2.0 * bed.radius[i]) + " " + g17(bed.density[i]) + " " + vec(start.x[i]) + "\n";
+  data += "\nVelocities\n\n"; // id vx vy vz wx wy wz: pdamp's at t = dt (the bed co-moving from t = 0)
   for (std::size_t i = 0; i < bed.size(); ++i)
-    data += std::to_string(i + 1) + " " + vec(bed.v[i] + startVelocity) + " " + vec(bed.w[i]) + "\n";
+    data += std::to_string(i + 1) + " " + vec(start.v[i]) + " " + vec(start.w[i]) + "\n";
 
   std::string& in = d.input;
   auto line = [&in](const std::string& l) { in += l + "\n"; };
@@ -186,8 +205,9 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   line("fix shake all move/mesh mesh cad wiggle amplitude " + vec(e.amplitude * dir) + " period " +
        g17(1.0 / e.frequencyHz));
   line("# One step of the mesh alone (no integrator yet): a run's set-up sees the mesh's velocity of the");
-  line("# last step, which is 0 before any step. The particles start shifted by this step's " + vec(preStep) +
-       " m.");
+  line(
+      "# last step, which is 0 before any step. The particles start from pdamp's state after its first step");
+  line("# (t = dt, the mesh then at " + vec(preStep) + " m).");
   line("# The mesh's clock goes on from that step: step j of the main run is pdamp's t = (j + 1) dt.");
   line("run 1");
   line("reset_timestep 0");

@@ -157,9 +157,12 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
   EXPECT_NE(in.find("variable bedforce equal -(f_cad[1]*1+f_cad[2]*0+f_cad[3]*0)"), std::string::npos);
   EXPECT_NE(in.find("hard_particles yes"), std::string::npos);
 
-  // The data file: the state's spheres, shifted by the mesh's step alone (to X sin(Omega dt) along x), with
-  // the container's velocity V at t = 0 added along x.
-  const double shift = X * std::sin(omega * 1e-6);
+  // The data file: pdamp's state after its first step (t = dt = 1e-6 s, the mesh then at X sin(Omega dt)),
+  // from the state co-moving with the container (its V at t = 0 added along x). These spheres touch the
+  // floor and each other with zero overlap, so that step is free fall: x + v dt - g dt^2 / 2 and v - g dt
+  // (exact for Gear5's step under a constant force), the spins kept. What the floor adds is the force of an
+  // overlap of g dt^2 / 2 = 5e-12 m, a velocity of about 1e-11 m/s over the step.
+  const double dt = 1e-6, g = 9.81;
   std::istringstream data(slurp(out / "particles.data"));
   std::string line;
   double mass = 0;
@@ -178,15 +181,15 @@ TEST(LiggghtsDeck, HoldsTheScenariosSceneStateAndTimeStep) {
       const auto& r = state.rows[static_cast<std::size_t>(atoms++)];
       EXPECT_EQ(v[1], 1);
       mass += v[3] * std::numbers::pi * v[2] * v[2] * v[2] / 6.0;
-      EXPECT_NEAR(v[4], r[3] + shift, 1e-17);
-      EXPECT_EQ(v[5], r[4]);
-      EXPECT_EQ(v[6], r[5]);
+      EXPECT_NEAR(v[4], r[3] + (r[6] + V) * dt, 1e-15);
+      EXPECT_NEAR(v[5], r[4] + r[7] * dt, 1e-15);
+      EXPECT_NEAR(v[6], r[5] + r[8] * dt - 0.5 * g * dt * dt, 1e-15);
     } else if (section == "Velocities" && v.size() == 7) {
       const auto& r = state.rows[static_cast<std::size_t>(velocities++)];
-      EXPECT_NEAR(v[1], r[6] + V, 1e-15);
-      EXPECT_EQ(v[2], r[7]);
-      EXPECT_EQ(v[3], r[8]);
-      EXPECT_EQ(v[5], r[10]);
+      EXPECT_NEAR(v[1], r[6] + V, 1e-9);
+      EXPECT_NEAR(v[2], r[7], 1e-9);
+      EXPECT_NEAR(v[3], r[8] - g * dt, 1e-9);
+      EXPECT_NEAR(v[5], r[10], 1e-9);
     }
   }
   EXPECT_EQ(atoms, 8);
