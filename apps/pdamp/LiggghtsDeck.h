@@ -3,10 +3,11 @@
 // surface moved by `fix move/mesh wiggle`, the same materials, constant restitution and friction under
 // `pair_style gran model hertz tangential history`, the same dt, and the same start state (the bed
 // co-moving with the container at t = 0, as simulatePoint starts it), all periods in one `run` (move/mesh
-// restarts its clock at every run) after one step of the mesh alone (so that the run's set-up sees the
-// mesh's velocity; the particles start shifted by that step). The container's force on the bed along the
-// excitation is the variable `bedforce` = minus the force `fix mesh/surface/stress` reports (that of the
-// particles on the mesh).
+// restarts its clock at every run) after one step of the mesh alone, so that the run's set-up sees the
+// mesh's velocity. The mesh's clock goes on from that step: the main run's step j is pdamp's time
+// (j + 1) dt, and the particles start from pdamp's state after its first step. The container's force on
+// the bed along the excitation is the variable `bedforce` = minus the force `fix mesh/surface/stress`
+// reports (that of the particles on the mesh).
 #include "engine/system/BedState.h"
 #include "engine/system/TimeStepRule.h"
 #include "scenarios/ModelSetup.h"
