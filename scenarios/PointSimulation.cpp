@@ -51,6 +51,19 @@ int pointThreads(const Scenario& s, int cores, int concurrentPoints) {
   return std::max(1, cores / std::max(1, concurrentPoints));
 }
 
+DemSystem pointSystem(const ModelSetup& m, const BedState& bed, const ExcitationSpec& e, double dt,
+                      int threads) {
+  DemSettings settings = m.settings;
+  settings.dt = dt;
+  settings.threads = threads;
+  // Simulated in the container's axes: a rotated container sees the drive (and gravity) rotated.
+  const SineMotion motion(m.toContainer(e.direction), e.amplitude, 2.0 * std::numbers::pi * e.frequencyHz);
+  // The bed starts co-moving with the container (which passes x = 0 at its top speed at t = 0), so the
+  // discarded periods only have to wash out the packing, not a velocity jump.
+  return DemSystem(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
+                   settings);
+}
+
 PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState& bed,
                           const ExcitationSpec& e, PointRecorder* recorder) {
   const auto start = std::chrono::steady_clock::now();
@@ -62,15 +75,9 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   r.speedAmplitude = e.amplitude * omega;
   r.timeStep = chooseTimeStep(s, m, e);
 
-  DemSettings settings = m.settings;
-  settings.dt = r.timeStep.dt;
-  settings.threads = std::max(1, s.simulation.threads); // `auto` left unresolved by the caller: one
-  // Simulated in the container's axes: a rotated container sees the drive (and gravity) rotated.
-  const SineMotion motion(m.toContainer(e.direction), e.amplitude, omega);
-  // The bed starts co-moving with the container (which passes x = 0 at its top speed at t = 0), so the
-  // discarded periods only have to wash out the packing, not a velocity jump.
-  DemSystem sys(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
-                settings);
+  // `auto` threads left unresolved by the caller: one.
+  DemSystem sys = pointSystem(m, bed, e, r.timeStep.dt, std::max(1, s.simulation.threads));
+  const DemSettings& settings = sys.settings();
 
   r.threads = sys.threads();
   const long perPeriod = r.timeStep.stepsPerPeriod;
@@ -83,7 +90,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   std::vector<double> force(samples), velocity(samples);
   const EnergyTotals t0 = sys.energyTotals();
   const EnergyState s0 = sys.energyState();
-  const Vec3 dir = motion.direction();
+  const Vec3 dir = sys.motion().direction();
   const double tStart = sys.time() + settings.dt; // time of the first recorded sample
   // The motion-mode classifier looks at the bed where the paper's phase pictures do: at the container's
   // x = 0 crossings (every half period), taken at the step nearest to each.

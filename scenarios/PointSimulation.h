@@ -5,6 +5,7 @@
 #include "analysis/MotionModes.h"
 #include "analysis/RealisationStats.h"
 #include "engine/system/BedState.h"
+#include "engine/system/DemSystem.h"
 #include "engine/system/EnergyLedger.h"
 #include "scenarios/ModelSetup.h"
 
@@ -36,6 +37,12 @@ struct PointResult {
 // given, else (`auto`) the cores left to each point, at least one. Beds below kParallelMinParticles run on
 // one thread whatever this says (DemSystem).
 int pointThreads(const Scenario& s, int cores, int concurrentPoints);
+
+// The point's simulation at t = 0, as simulatePoint starts it: the bed co-moving with the container, the
+// drive x = X sin(Omega t) along the excitation (in the container's axes), step dt, `threads` >= 1. For
+// tools that need the point's own steps (the LIGGGHTS deck starts from its first one).
+DemSystem pointSystem(const ModelSetup& m, const BedState& bed, const ExcitationSpec& e, double dt,
+                      int threads);
 
 // simulation.threads must be resolved (>= 1; `auto`, 0, runs one thread). `recorder`, when given, records the
 // measured window's time series and snapshots (scenario key `output`).

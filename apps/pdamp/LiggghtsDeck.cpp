@@ -1,8 +1,7 @@
 #include "apps/pdamp/LiggghtsDeck.h"
 
 #include "engine/core/Errors.h"
-#include "engine/system/DemSystem.h"
-#include "engine/system/Settler.h"
+#include "scenarios/PointSimulation.h"
 
 #include <cmath>
 #include <cstdio>
@@ -40,21 +39,6 @@ double pairRestitution(const Scenario& s, const std::string& a, const std::strin
             " has a speed-dependent one (table or thornton); give a number, e.g. "
             "--set contact.restitution=0.8");
   return r.value;
-}
-
-// pdamp's first step of the point from `bed`, as simulatePoint takes it: the state at t = dt in the inertial
-// frame (the container then at X sin(Omega dt)). LIGGGHTS starts from it, so that the step j of its main run
-// is pdamp's step j + 1 in the particles' dynamics as well as in the drive's phase.
-ParticleSet stateAfterFirstStep(const Scenario& s, const ModelSetup& m, const BedState& bed, double dt) {
-  const ExcitationSpec& e = s.excitation;
-  DemSettings settings = m.settings;
-  settings.dt = dt;
-  settings.threads = 1;
-  const SineMotion motion(m.toContainer(e.direction), e.amplitude, 2.0 * std::numbers::pi * e.frequencyHz);
-  DemSystem sys(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
-                settings);
-  sys.step();
-  return sys.particles();
 }
 
 } // namespace
@@ -103,7 +87,9 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   // their own motion ran one step behind the drive (two spheres pressed together by 2e-7 m against a wall
   // parted from pdamp's forces by 4e-2 of the rms force over the first eighth of a period).
   const Vec3 preStep = std::sin(omega * d.timeStep.dt) * e.amplitude * dir;
-  const ParticleSet start = stateAfterFirstStep(s, m, bed, d.timeStep.dt);
+  DemSystem first = pointSystem(m, bed, e, d.timeStep.dt, 1);
+  first.step();
+  const ParticleSet& start = first.particles(); // inertial frame, the container at X sin(Omega dt)
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
   // type even when a particle group shares the material.
@@ -205,9 +191,8 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   line("fix shake all move/mesh mesh cad wiggle amplitude " + vec(e.amplitude * dir) + " period " +
        g17(1.0 / e.frequencyHz));
   line("# One step of the mesh alone (no integrator yet): a run's set-up sees the mesh's velocity of the");
-  line(
-      "# last step, which is 0 before any step. The particles start from pdamp's state after its first step");
-  line("# (t = dt, the mesh then at " + vec(preStep) + " m).");
+  line("# last step, which is 0 before any step. The particles start from pdamp's state after its");
+  line("# first step (t = dt, the mesh then at " + vec(preStep) + " m).");
   line("# The mesh's clock goes on from that step: step j of the main run is pdamp's t = (j + 1) dt.");
   line("run 1");
   line("reset_timestep 0");

@@ -1,7 +1,6 @@
 #include "engine/integrator/Gear5.h"
-#include "engine/integrator/ComponentPasses.h"
 
-#include "engine/core/WorkerPool.h"
+#include "engine/integrator/ComponentPasses.h"
 
 #include <algorithm>
 #include <cmath>
