@@ -28,11 +28,14 @@ struct BoxWalls {
       out[2 * a + 1] = r - (half[a] - q);
     }
   }
-  // Unit normal pointing from wall w into the box (towards the sphere).
+  // Unit normal pointing from wall w into the box (towards the sphere). Read from a table: writing one
+  // component into a zeroed vector and reading the vector back stalls the load on the partial store, which
+  // cost a fifth of the wall pass.
   static Vec3 inwardNormal(int w) {
-    Vec3 n = Vec3::Zero();
-    n[w / 2] = (w % 2 == 0) ? 1.0 : -1.0;
-    return n;
+    static constexpr double kNormals[kWallCount][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    const double* n = kNormals[w];
+    return Vec3(n[0], n[1], n[2]);
   }
   double volume() const { return 8.0 * half.x() * half.y() * half.z(); }
   // Does a sphere at p fit without touching a wall (within a relative slack of 1e-9 r)?

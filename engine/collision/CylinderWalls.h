@@ -22,8 +22,9 @@ struct CylinderWalls {
   // The three overlaps (> 0 in contact) of a sphere at p of radius r, and the curved wall's inward unit
   // normal (towards the axis; zero on the axis, where the sphere cannot touch the curved wall).
   void overlaps(const Vec3& p, double r, double (&out)[kWallCount], Vec3& curvedNormal) const {
-    Vec3 radial = p;
-    radial[axis] = 0.0;
+    // Built component by component, not by zeroing radial[axis] in place: a vector read back after a
+    // one-component store stalls (BoxWalls::inwardNormal).
+    const Vec3 radial(axis == 0 ? 0.0 : p.x(), axis == 1 ? 0.0 : p.y(), axis == 2 ? 0.0 : p.z());
     const double rho = radial.norm();
     out[0] = r - (radius - rho);
     out[1] = r - (p[axis] - lo);
@@ -32,15 +33,15 @@ struct CylinderWalls {
   }
   // Inward normal of cap 1 or 2.
   Vec3 capNormal(int w) const {
-    Vec3 n = Vec3::Zero();
-    n[axis] = w == 1 ? 1.0 : -1.0;
-    return n;
+    const double s = w == 1 ? 1.0 : -1.0;
+    return Vec3(axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0);
   }
   double length() const { return hi - lo; }
   double volume() const { return 3.14159265358979323846 * radius * radius * length(); }
   bool fits(const Vec3& p, double r) const {
-    Vec3 radial = p;
-    radial[axis] = 0.0;
+    // Built component by component, not by zeroing radial[axis] in place: a vector read back after a
+    // one-component store stalls (BoxWalls::inwardNormal).
+    const Vec3 radial(axis == 0 ? 0.0 : p.x(), axis == 1 ? 0.0 : p.y(), axis == 2 ? 0.0 : p.z());
     const double slack = 1e-9 * r;
     return radial.norm() <= radius - r + slack && p[axis] >= lo + r - slack && p[axis] <= hi - r + slack;
   }
