@@ -27,31 +27,35 @@ namespace pdamp {
 namespace {
 
 // The analytic wall kinds, as analyticWallForces sees them: all overlaps of one particle, and wall normals.
-// A box without compartments can also tell, kLanes particles at a time, that none of them touches a wall
-// (`quiet`), with the arithmetic of BoxWalls::overlaps in lanes: most particles of a bed touch no wall, and
-// the loop skips them without the per-particle bit loop.
+// A box without compartments also gives the overlaps of kLanes particles at once (`blockOverlaps`), with the
+// arithmetic of BoxWalls::overlaps in lanes, and which walls each of them touches: the scalar tests and the
+// bit assembly of one particle at a time cost more than a tenth of the step of a 58-sphere bed.
 struct BoxEval {
   static constexpr int kWallCount = BoxWalls::kWallCount;
   const BoxWalls* boxes;
   const int* compartment;
-  bool single = false; // one box: quiet() applies
+  bool single = false; // one box: blockOverlaps applies
   void eval(std::size_t i, const Vec3& p, double r, double (&out)[kWallCount]) const {
     boxes[compartment[i]].overlaps(p, r, out);
   }
   static Vec3 normal(int w) { return BoxWalls::inwardNormal(w); }
-  // Particles x[0 .. kLanes) of radii r[..], container at c0: no overlap > 0 with any wall (NaN counts as
-  // an overlap).
-  bool quiet(const Vec3* x, const double* r, const Vec3& c0) const {
+  // Particles x[0 .. kLanes) of radii r[..], container at c0: their overlaps with wall w in out[w], and in
+  // lane l of the result, bit w set where particle l touches wall w (overlap > 0 or NaN).
+  lanes::Bits blockOverlaps(const Vec3* x, const double* r, const Vec3& c0,
+                            lanes::Real (&out)[kWallCount]) const {
     using lanes::Real;
     const BoxWalls& b = boxes[0];
     const Real radius = lanes::gather([&](int l) { return r[l]; });
-    lanes::Mask touching{};
+    lanes::Bits touching{};
     for (int a = 0; a < 3; ++a) {
       const Real p = lanes::gather([&](int l) { return x[l][a]; }) - c0[a]; // x[i] - c0
       const Real q = p - b.centre[a];
-      touching |= ~(radius - (q + b.half[a]) <= 0.0) | ~(radius - (b.half[a] - q) <= 0.0);
+      out[2 * a] = radius - (q + b.half[a]);
+      out[2 * a + 1] = radius - (b.half[a] - q);
+      touching |= lanes::Bits(~(out[2 * a] <= 0.0)) & (std::uint64_t{1} << (2 * a));
+      touching |= lanes::Bits(~(out[2 * a + 1] <= 0.0)) & (std::uint64_t{1} << (2 * a + 1));
     }
-    return !lanes::any(touching);
+    return touching;
   }
 };
 struct CylinderEval {
@@ -880,13 +884,9 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
   const double* __restrict radius = particles_.radius.data();
   unsigned char* __restrict wallMask = wallMask_.data();
   WallGroup g;
-  auto particle = [&](std::size_t i) {
-    const Vec3 pos = x[i] - c0;
-    double overlaps[kWalls];
-    walls.eval(i, pos, radius[i], overlaps);
-    unsigned touching = 0;
-    for (int wi = 0; wi < kWalls; ++wi)
-      touching |= static_cast<unsigned>(!(overlaps[wi] <= 0.0)) << wi; // NaN counts as touching
+  // The contacts of particle i: the walls it touches now (bits of `touching`, overlaps overlap(w)) or
+  // touched last step.
+  auto contacts = [&](std::size_t i, unsigned touching, auto overlap) {
     unsigned todo = touching | wallMask[i];
     if (todo == 0) return;
     wallMask[i] = static_cast<unsigned char>(touching);
@@ -910,7 +910,7 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
       g.wall[g.count] = wi;
       g.c[g.count] = &c;
       g.n[g.count] = walls.normal(wi);
-      g.overlap[g.count] = overlaps[wi];
+      g.overlap[g.count] = overlap(wi);
       if (++g.count == lanes::kLanes) {
         wallLanes<N, F>(g, t, sums);
         g.count = 0;
@@ -922,15 +922,22 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
     if (walls.single) {
       constexpr std::size_t kBlock = lanes::kLanes;
       for (; i + kBlock <= end; i += kBlock) {
-        std::uint32_t touchedLastStep;
-        static_assert(sizeof touchedLastStep == kBlock);
-        std::memcpy(&touchedLastStep, wallMask + i, sizeof touchedLastStep);
-        if (touchedLastStep == 0 && walls.quiet(x + i, radius + i, c0)) continue;
-        for (std::size_t l = 0; l < kBlock; ++l) particle(i + l);
+        lanes::Real overlaps[kWalls];
+        const lanes::Bits touching = walls.blockOverlaps(x + i, radius + i, c0, overlaps);
+        for (std::size_t l = 0; l < kBlock; ++l)
+          contacts(i + l, static_cast<unsigned>(touching[l]),
+                   [&](int w) { return overlaps[w][static_cast<int>(l)]; });
       }
     }
   }
-  for (; i < end; ++i) particle(i);
+  for (; i < end; ++i) {
+    double overlaps[kWalls];
+    walls.eval(i, x[i] - c0, radius[i], overlaps);
+    unsigned touching = 0;
+    for (int wi = 0; wi < kWalls; ++wi)
+      touching |= static_cast<unsigned>(!(overlaps[wi] <= 0.0)) << wi; // NaN counts as touching
+    contacts(i, touching, [&](int w) { return overlaps[w]; });
+  }
   if (g.count > 0) wallLanes<N, F>(g, t, sums);
 }
 
