@@ -339,6 +339,10 @@ int DemSystem::pairKind(int i, int j) {
 // began slowly (a resting bed) is struck hard later: with the first-touch speed kept, its damping would stay
 // enormous and unphysical. pdamp treats a faster approach during the contact as a new impact: d_dot_a rises
 // to it. A single binary impact only slows down while compressing, so it is unaffected.
+// Only Gonthier's damping reads the approach speed after first touch (the other laws take one constant e per
+// pair, and the sticking law's damping ratio is set at first touch), so only it re-reads a faster approach.
+template <NormalLaw N> constexpr bool raisesApproach = N == NormalLaw::Gonthier;
+
 template <FrictionModel F>
 void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const PairProperties& pp) const {
   const double va = std::max(overlapRate, kApproachSpeedFloor);
@@ -642,7 +646,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     if (l < count) {
       if (overlap[l] > settings_.maxOverlapRatio * pc.rStar)
         overlapFailure(overlap[l], pc.rStar, c.i, c.j, t);
-      if (!c.h.touching || overlapRate[l] > c.h.approachSpeed)
+      if (!c.h.touching || (raisesApproach<N> && overlapRate[l] > c.h.approachSpeed))
         updateApproach<F>(c.h, overlapRate[l],
                           table_.get(particles_.material[static_cast<std::size_t>(c.i)],
                                      particles_.material[static_cast<std::size_t>(c.j)]));
@@ -853,7 +857,7 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
   Vec3 vRel = p.v[i] - vWall;
   if constexpr (F != FrictionModel::None) vRel -= r * p.w[i].cross(nrm);
   const double overlapRate = -vRel.dot(nrm);
-  if (!c.touching || overlapRate > c.approachSpeed)
+  if (!c.touching || (raisesApproach<N> && overlapRate > c.approachSpeed))
     updateApproach<F>(c, overlapRate, table_.get(p.material[i], table_.wallIndex()));
   const NormalForce fn =
       normalForce<N>(wallLaw_[i], overlap, overlapRate, c.damping, wallMaxDamping_[i], sums.caps);
@@ -981,7 +985,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     if (l < count) {
       if (overlap[l] > settings_.maxOverlapRatio * radius[l])
         overlapFailure(overlap[l], radius[l], static_cast<int>(i), -1 - g.wall[l], t);
-      if (!c.touching || overlapRate[l] > c.approachSpeed)
+      if (!c.touching || (raisesApproach<N> && overlapRate[l] > c.approachSpeed))
         updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
     }
     law.k[l] = wallLaw_[i].k;

@@ -123,7 +123,7 @@ private:
 
   // What a contact remembers while it lasts.
   struct ContactHistory {
-    double approachSpeed = 0; // d_dot_a: at first touch, raised when the contact is struck faster later
+    double approachSpeed = 0; // d_dot_a: at first touch, raised when struck faster later (Gonthier only)
     double damping = 0;       // (dbar/e) / d_dot_a of the Gonthier law
     double zetaT = 0;         // tangential damping ratio (sticking), from e(d_dot_a)
     SpringState spring;
