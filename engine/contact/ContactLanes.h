@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace pdamp::lanes {
 
@@ -62,11 +63,19 @@ inline Vec cross(const Vec& a, const Vec& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-// Lanes built from one value per lane.
+// Lanes built from one value per lane, in registers. Written lane by lane (r[l] = ...), the vector may be
+// assembled in memory and read back whole, and a wide load of narrow stores waits for them to retire (no
+// store forwarding): in the contact loops that stall cost more than the arithmetic it fed.
+template <class Get, std::size_t... L> inline Real gatherLanes(Get& get, std::index_sequence<L...>) {
+  return Real{get(static_cast<int>(L))...};
+}
 template <class Get> inline Real gather(Get get) {
-  Real r;
-  for (int l = 0; l < kLanes; ++l) r[l] = get(l);
-  return r;
+  return gatherLanes(get, std::make_index_sequence<kLanes>{});
+}
+// The three components of one vector per lane.
+template <class Get> inline Vec gatherVec(Get get) {
+  return {gather([&](int l) { return get(l).x(); }), gather([&](int l) { return get(l).y(); }),
+          gather([&](int l) { return get(l).z(); })};
 }
 
 // detail::expSmallPositive, lane by lane (the table read is one load per lane).

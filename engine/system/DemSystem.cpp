@@ -540,15 +540,8 @@ inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes]
   const Real kt = ktCoeff * root;
   const Real gammat = historyDamping * lanes::sqrt(root);
   const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
-  lanes::Vec xi;
-  Real oldEnergy;
-  for (int l = 0; l < kLanes; ++l) {
-    const SpringState& sp = *springs[l];
-    xi.x[l] = sp.xi.x();
-    xi.y[l] = sp.xi.y();
-    xi.z[l] = sp.xi.z();
-    oldEnergy[l] = sp.energy;
-  }
+  lanes::Vec xi = lanes::gatherVec([&](int l) -> const Vec3& { return springs[l]->xi; });
+  const Real oldEnergy = lanes::gather([&](int l) { return springs[l]->energy; });
   xi = xi + lanes::splat(dt) * vt;
   xi = xi - lanes::dot(xi, nrm) * nrm;
   const lanes::Vec spring = (-kt) * xi; // -kt xi, as the scalar law's -kt * xi
@@ -639,28 +632,31 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
   // Per contact, in pair order: the overlap guard and the approach speed (Gonthier's damping, e(v)).
-  LaneLaw law;
-  for (int l = 0; l < kLanes; ++l) {
+  for (int l = 0; l < count; ++l) {
     PairContact& c = pairs[g.k[l]];
-    const PairConstants& pc = kinds[c.kind];
-    if (l < count) {
-      if (overlap[l] > settings_.maxOverlapRatio * pc.rStar)
-        overlapFailure(overlap[l], pc.rStar, c.i, c.j, t);
-      if (!c.h.touching || (raisesApproach<N> && overlapRate[l] > c.h.approachSpeed))
-        updateApproach<F>(c.h, overlapRate[l],
-                          table_.get(particles_.material[static_cast<std::size_t>(c.i)],
-                                     particles_.material[static_cast<std::size_t>(c.j)]));
-    }
-    law.k[l] = pc.law.k;
-    law.damping[l] = pc.law.damping;
-    law.gonthierDamping[l] = c.h.damping;
-    law.maxDamping[l] = c.maxDamping;
-    if constexpr (F == FrictionModel::Sliding) law.frictionCap[l] = c.frictionCap;
-    if constexpr (F == FrictionModel::History) {
-      law.ktCoeff[l] = pc.ktCoeff;
-      law.historyDamping[l] = pc.law.tangentialDamping;
-      law.springs[l] = &c.h.spring;
-    }
+    const double rStar = kinds[c.kind].rStar;
+    if (overlap[l] > settings_.maxOverlapRatio * rStar) overlapFailure(overlap[l], rStar, c.i, c.j, t);
+    if (!c.h.touching || (raisesApproach<N> && overlapRate[l] > c.h.approachSpeed))
+      updateApproach<F>(c.h, overlapRate[l],
+                        table_.get(particles_.material[static_cast<std::size_t>(c.i)],
+                                   particles_.material[static_cast<std::size_t>(c.j)]));
+  }
+  // The laws' inputs, built in registers (lanes::gather).
+  auto contact = [&](int l) -> const PairContact& { return pairs[g.k[l]]; };
+  auto kind = [&](int l) -> const PairConstants& { return kinds[contact(l).kind]; };
+  LaneLaw law{};
+  law.k = lanes::gather([&](int l) { return kind(l).law.k; });
+  law.damping = lanes::gather([&](int l) { return kind(l).law.damping; });
+  if constexpr (N == NormalLaw::Gonthier) {
+    law.gonthierDamping = lanes::gather([&](int l) { return contact(l).h.damping; });
+    law.maxDamping = lanes::gather([&](int l) { return contact(l).maxDamping; });
+  }
+  if constexpr (F == FrictionModel::Sliding)
+    law.frictionCap = lanes::gather([&](int l) { return contact(l).frictionCap; });
+  if constexpr (F == FrictionModel::History) {
+    law.ktCoeff = lanes::gather([&](int l) { return kind(l).ktCoeff; });
+    law.historyDamping = lanes::gather([&](int l) { return kind(l).law.tangentialDamping; });
+    for (int l = 0; l < kLanes; ++l) law.springs[l] = &pairs[g.k[l]].h.spring;
   }
   const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);
   const Real &fn = lf.fn, &normalPower = lf.normalPower, &frictionPower = lf.frictionPower;
@@ -978,26 +974,28 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
   }
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
-  LaneLaw law;
-  for (int l = 0; l < kLanes; ++l) {
+  for (int l = 0; l < count; ++l) {
     const std::size_t i = g.i[l];
     ContactHistory& c = *g.c[l];
-    if (l < count) {
-      if (overlap[l] > settings_.maxOverlapRatio * radius[l])
-        overlapFailure(overlap[l], radius[l], static_cast<int>(i), -1 - g.wall[l], t);
-      if (!c.touching || (raisesApproach<N> && overlapRate[l] > c.approachSpeed))
-        updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
-    }
-    law.k[l] = wallLaw_[i].k;
-    law.damping[l] = wallLaw_[i].damping;
-    law.gonthierDamping[l] = c.damping;
-    law.maxDamping[l] = wallMaxDamping_[i];
-    if constexpr (F == FrictionModel::Sliding) law.frictionCap[l] = wallFrictionCap_[i];
-    if constexpr (F == FrictionModel::History) {
-      law.ktCoeff[l] = wallKt_[i];
-      law.historyDamping[l] = wallLaw_[i].tangentialDamping;
-      law.springs[l] = &c.spring;
-    }
+    if (overlap[l] > settings_.maxOverlapRatio * radius[l])
+      overlapFailure(overlap[l], radius[l], static_cast<int>(i), -1 - g.wall[l], t);
+    if (!c.touching || (raisesApproach<N> && overlapRate[l] > c.approachSpeed))
+      updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
+  }
+  // The laws' inputs, built in registers (lanes::gather).
+  LaneLaw law{};
+  law.k = lanes::gather([&](int l) { return wallLaw_[g.i[l]].k; });
+  law.damping = lanes::gather([&](int l) { return wallLaw_[g.i[l]].damping; });
+  if constexpr (N == NormalLaw::Gonthier) {
+    law.gonthierDamping = lanes::gather([&](int l) { return g.c[l]->damping; });
+    law.maxDamping = lanes::gather([&](int l) { return wallMaxDamping_[g.i[l]]; });
+  }
+  if constexpr (F == FrictionModel::Sliding)
+    law.frictionCap = lanes::gather([&](int l) { return wallFrictionCap_[g.i[l]]; });
+  if constexpr (F == FrictionModel::History) {
+    law.ktCoeff = lanes::gather([&](int l) { return wallKt_[g.i[l]]; });
+    law.historyDamping = lanes::gather([&](int l) { return wallLaw_[g.i[l]].tangentialDamping; });
+    for (int l = 0; l < kLanes; ++l) law.springs[l] = &g.c[l]->spring;
   }
   const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);
   const Real &fn = lf.fn, &normalPower = lf.normalPower, &frictionPower = lf.frictionPower;
