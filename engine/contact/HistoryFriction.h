@@ -25,13 +25,14 @@ inline Vec3 historyFriction(SpringState& s, const Vec3& n, const Vec3& vt, doubl
   const double spring = kt * s.xi.norm();
   const double limit = mu * std::abs(fn);
   if (spring > limit) {
-    ft *= limit / spring; // spring > limit >= 0, so spring > 0
-    s.xi = (-1.0 / kt) * ft;
+    const double shrink = limit / spring; // spring > limit >= 0, so spring > 0
+    ft *= shrink;
+    s.xi *= shrink; // LIGGGHTS: xi = -F_t / k_t, the same vector; one division fewer
   } else {
     ft -= gammat * vt;
   }
   const double energy = kt > 0.0 ? 0.5 * kt * s.xi.squaredNorm() : 0.0;
-  power += -ft.dot(vt) - (energy - s.energy) / dt;
+  power += -ft.dot(vt) - (energy - s.energy) * (1.0 / dt); // as the lanes (DemSystem), which hoist 1 / dt
   s.energy = energy;
   return ft;
 }

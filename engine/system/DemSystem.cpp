@@ -527,7 +527,8 @@ inline void DemSystem::slidingLanes(const lanes::Vec& vRel, const lanes::Vec& nr
 
 // LIGGGHTS' tangential history model (HistoryFriction.h, historyFriction) in lanes: each lane's spring is
 // read from and written back to springs[l] (lanes below `count` only); adds F_t to f, sets n x F_t and the
-// power. Both branches of the Coulomb test are computed and one kept.
+// power. Both branches of the Coulomb test are computed and one kept (at mu = 0.1 most contacts of a shaken
+// bed slide).
 inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes], int count,
                                     const lanes::Vec& vRel, const lanes::Vec& nrm, const lanes::Real& fn,
                                     const lanes::Real& overlap, const lanes::Real& ktCoeff,
@@ -550,14 +551,13 @@ inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes]
   const lanes::Mask slides = springForce > limit;
   const Real shrink = limit / springForce;
   const lanes::Vec slid = shrink * spring;
-  const Real back = -1.0 / kt;
   const lanes::Vec stuck = spring - gammat * vt;
   const lanes::Vec ft = {lanes::select(slides, slid.x, stuck.x), lanes::select(slides, slid.y, stuck.y),
                          lanes::select(slides, slid.z, stuck.z)};
-  xi = {lanes::select(slides, back * slid.x, xi.x), lanes::select(slides, back * slid.y, xi.y),
-        lanes::select(slides, back * slid.z, xi.z)};
+  xi = {lanes::select(slides, shrink * xi.x, xi.x), lanes::select(slides, shrink * xi.y, xi.y),
+        lanes::select(slides, shrink * xi.z, xi.z)};
   const Real energy = lanes::select(kt > 0.0, 0.5 * kt * lanes::dot(xi, xi), lanes::splat(0.0));
-  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) / dt;
+  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) * (1.0 / dt);
   for (int l = 0; l < count; ++l) {
     SpringState& sp = *springs[l];
     sp.xi = Vec3(xi.x[l], xi.y[l], xi.z[l]);
