@@ -343,6 +343,17 @@ int DemSystem::pairKind(int i, int j) {
 // pair, and the sticking law's damping ratio is set at first touch), so only it re-reads a faster approach.
 template <NormalLaw N> constexpr bool raisesApproach = N == NormalLaw::Gonthier;
 
+// The lever arm of a contact for the contact point's velocity and the friction's torque: LIGGGHTS takes the
+// distance from the centre to the middle of the overlap, r - delta/2 (surface_model_default.h), so its law
+// does here too; pdamp's own laws take r.
+template <NormalLaw N> constexpr bool shortLever = N == NormalLaw::LiggghtsHertz;
+template <NormalLaw N> inline double leverArm(double r, double overlap) {
+  if constexpr (shortLever<N>)
+    return r - 0.5 * overlap;
+  else
+    return r;
+}
+
 template <FrictionModel F>
 void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const PairProperties& pp) const {
   const double va = std::max(overlapRate, kApproachSpeedFloor);
@@ -604,7 +615,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     g.d[l] = g.d[0];
     g.dist2[l] = g.dist2[0];
   }
-  lanes::Vec d, vRel, spin;
+  lanes::Vec d, vRel, spin, spinSum;
   Real dist2, rSum;
   for (int l = 0; l < kLanes; ++l) {
     const PairContact& c = pairs[g.k[l]];
@@ -623,11 +634,22 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
       spin.x[l] = s.x();
       spin.y[l] = s.y();
       spin.z[l] = s.z();
+      if constexpr (shortLever<N>) {
+        const Vec3 ws = w[i] + w[j];
+        spinSum.x[l] = ws.x();
+        spinSum.y[l] = ws.y();
+        spinSum.z[l] = ws.z();
+      }
     }
   }
   const Real dist = lanes::sqrt(dist2);
   const lanes::Vec nrm = (1.0 / dist) * d;
   const Real overlap = rSum - dist;
+  Real halfOverlap{}; // the lever arms are r - halfOverlap (shortLever), else r
+  if constexpr (F != FrictionModel::None && shortLever<N>) {
+    halfOverlap = 0.5 * overlap;
+    spin = spin - halfOverlap * spinSum; // (r_i - delta/2) w_i + (r_j - delta/2) w_j
+  }
   if constexpr (F != FrictionModel::None) vRel = vRel - lanes::cross(spin, nrm);
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
@@ -681,7 +703,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
       fi += ft;
       torque = n.cross(ft);
     }
-    emit(g.k[l], fi, torque);
+    emit(g.k[l], fi, torque, halfOverlap[l]);
   }
 }
 
@@ -691,11 +713,14 @@ template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double 
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   const HotPair* __restrict hot = hot_.data();
-  auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf) {
+  auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf, double halfOverlap) {
     const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
     force[i] += fi;
     force[j] -= fi;
-    if constexpr (F != FrictionModel::None) {
+    if constexpr (F != FrictionModel::None && shortLever<N>) {
+      torque[i] -= (radius[i] - halfOverlap) * nxf;
+      torque[j] -= (radius[j] - halfOverlap) * nxf;
+    } else if constexpr (F != FrictionModel::None) {
       torque[i] -= radius[i] * nxf;
       torque[j] -= radius[j] * nxf;
     }
@@ -754,10 +779,11 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   auto pairTask = [&](int c) {
     const std::size_t begin = static_cast<std::size_t>(c) * kPairChunk;
     const std::size_t end = std::min(pairCount, begin + kPairChunk);
-    auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf) {
+    auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf, double halfOverlap) {
       touch[k] = 1;
       slots[k].f = fi;
       if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
+      if constexpr (F != FrictionModel::None && shortLever<N>) slots[k].halfOverlap = halfOverlap;
     };
     auto skip = [&](std::size_t k) { touch[k] = 0; };
     // Summed on the stack and stored once: neighbouring chunks' sums share cache lines, and the threads run
@@ -774,6 +800,13 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   const int* __restrict secondBegin = secondBegin_.data();
   const int* __restrict secondPairs = secondPairs_.data();
   const bool mesh = walls_.isMesh();
+  // The serial emit's lever arm, for bit-identical torques.
+  auto lever = [&](std::size_t i, const PairForce& slot) {
+    if constexpr (shortLever<N>)
+      return radius[i] - slot.halfOverlap;
+    else
+      return radius[i];
+  };
   auto particleTask = [&](int c) {
     const std::size_t begin = static_cast<std::size_t>(c) * kParticleChunk;
     const std::size_t end = std::min(n, begin + kParticleChunk);
@@ -786,12 +819,12 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
         const std::size_t k = static_cast<std::size_t>(secondPairs[s]);
         if (!touch[k]) continue;
         f -= slots[k].f;
-        if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
+        if constexpr (F != FrictionModel::None) tq -= lever(i, slots[k]) * slots[k].nxf;
       }
       for (int k = firstBegin[i]; k < firstBegin[i + 1]; ++k) {
         if (!touch[k]) continue;
         f += slots[k].f;
-        if constexpr (F != FrictionModel::None) tq -= radius[i] * slots[k].nxf;
+        if constexpr (F != FrictionModel::None) tq -= lever(i, slots[k]) * slots[k].nxf;
       }
       force[i] = f;
       if constexpr (F != FrictionModel::None) torque[i] = tq;
@@ -850,8 +883,9 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
   const double r = p.radius[i];
   ++sums.evaluations;
   if (overlap > settings_.maxOverlapRatio * r) overlapFailure(overlap, r, static_cast<int>(i), -1 - wall, t);
+  const double arm = leverArm<N>(r, overlap);
   Vec3 vRel = p.v[i] - vWall;
-  if constexpr (F != FrictionModel::None) vRel -= r * p.w[i].cross(nrm);
+  if constexpr (F != FrictionModel::None) vRel -= arm * p.w[i].cross(nrm);
   const double overlapRate = -vRel.dot(nrm);
   if (!c.touching || (raisesApproach<N> && overlapRate > c.approachSpeed))
     updateApproach<F>(c, overlapRate, table_.get(p.material[i], table_.wallIndex()));
@@ -864,7 +898,7 @@ inline void DemSystem::wallContact(std::size_t i, ContactHistory& c, const Vec3&
         tangentialForce<F>(c, nrm, vRel, fn.force, overlap, wallKt_[i], wallMt_[i], wallFrictionCap_[i],
                            wallLaw_[i].tangentialDamping, sums.frictionPower);
     fi += ft;
-    p.torque[i] -= r * nrm.cross(ft);
+    p.torque[i] -= arm * nrm.cross(ft);
   }
   p.force[i] += fi;
   sums.bed += fi;
@@ -967,7 +1001,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     overlap[l] = g.overlap[l];
     radius[l] = p.radius[i];
     Vec3 v = p.v[i] - wallVelocity_;
-    if constexpr (F != FrictionModel::None) v -= p.radius[i] * p.w[i].cross(g.n[l]);
+    if constexpr (F != FrictionModel::None)
+      v -= leverArm<N>(p.radius[i], g.overlap[l]) * p.w[i].cross(g.n[l]);
     vRel.x[l] = v.x();
     vRel.y[l] = v.y();
     vRel.z[l] = v.z();
@@ -1010,7 +1045,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     Vec3 fi(f.x[l], f.y[l], f.z[l]);
     if constexpr (F == FrictionModel::Sliding || F == FrictionModel::History) {
       sums.frictionPower += frictionPower[l];
-      p.torque[i] -= radius[l] * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
+      p.torque[i] -= leverArm<N>(radius[l], overlap[l]) * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
     } else if constexpr (F == FrictionModel::Sticking) { // the spring law, one contact at a time
       const Vec3 ft = tangentialForce<F>(*g.c[l], g.n[l], Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), fn[l],
                                          overlap[l], wallKt_[i], wallMt_[i], wallFrictionCap_[i],

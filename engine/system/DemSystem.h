@@ -152,9 +152,11 @@ private:
     double normalPower = 0, frictionPower = 0;
     long evaluations = 0, caps = 0;
   };
-  // One output slot of the parallel pair loop: the force on i and n x F_t of a touching pair.
+  // One output slot of the parallel pair loop: the force on i and n x F_t of a touching pair, and half its
+  // overlap where the law's lever arms are r - delta/2 (liggghts-hertz).
   struct PairForce {
     Vec3 f, nxf;
+    double halfOverlap = 0;
   };
   template <NormalLaw N> void dispatchFriction(double t);
   template <NormalLaw N, FrictionModel F> void computeForces(double t);

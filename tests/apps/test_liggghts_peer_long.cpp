@@ -157,12 +157,15 @@ TEST(LiggghtsPeer, ARollingSphereCouplesTwoSeventhsOfItsMass) {
 // friction force turning round twice a period, where the two codes' tangential springs act; its response is
 // periodic (the same eta* to 9 digits from any start on the floor), so the two codes must agree closely from
 // the same start: the target is eta* within 2 %. Both run velocity Verlet, LIGGGHTS's integrator, the same
-// contact law and dt, so they agree much more closely: measured eta* 0.1067477 (LIGGGHTS) against
-// 0.1067475 (pdamp), m_eff 0.0693992 against 0.0693998, 1e-5 apart. A force series labelled one step off
-// (LIGGGHTS's step j is pdamp's t = (j + 1) dt) turns M_eff by Omega dt = 6.5e-4 rad: 4e-4 in eta*, 1e-3 in
-// m_eff, which the tolerance below catches. The rigid Coulomb model gives 0.10637 and 0.06997
-// (tests/scenarios/test_shaken_sphere.cpp). The sphere starts at rest on the floor 10 mm behind the centre:
-// its centre drifts by 5/7 V on average, 17.5 mm over the run, clear of the far wall.
+// contact law and dt, so they agree much more closely: measured eta* 0.10674773 (LIGGGHTS) against
+// 0.10674781 (pdamp), m_eff 0.069399244 against 0.069399298, both 8e-7 apart, which is the resolution of
+// LIGGGHTS's force file (six digits: its force differs from pdamp's by 7.8e-7 of the rms force where the
+// sphere slides). The tolerance, 5e-6, catches the lever arm r in place of LIGGGHTS's r - delta/2 in the
+// spin terms (2.5e-6 in eta*, 8.6e-6 in m_eff) and a force series labelled one step off (LIGGGHTS's step j
+// is pdamp's t = (j + 1) dt; it turns M_eff by Omega dt = 6.5e-4 rad: 4e-4 in eta*, 1e-3 in m_eff). The rigid
+// Coulomb model gives 0.10637 and 0.06997 (tests/scenarios/test_shaken_sphere.cpp). The sphere starts at rest
+// on the floor 10 mm behind the centre: its centre drifts by 5/7 V on average, 17.5 mm over the run, clear of
+// the far wall.
 TEST(LiggghtsPeer, ASlidingSphereAgreesAtThePeriodicPoint) {
   SKIP_WITHOUT_LIGGGHTS();
   const fs::path dir = sphereState("test-liggghts-peer-sliding", -0.01, 0.0, 0.0);
@@ -171,8 +174,8 @@ TEST(LiggghtsPeer, ASlidingSphereAgreesAtThePeriodicPoint) {
       " --set particles.0.count=1 --set excitation.frequency_hz=40 --set excitation.gamma=1";
   const std::string json = liggghtsMetrics(dir, lig, set);
   const std::string p = pdampMetrics(dir, set);
-  EXPECT_NEAR(jsonNumber(json, "eta_star") / jsonNumber(p, "eta_star"), 1.0, 1e-4) << p << json;
-  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / jsonNumber(p, "m_eff_ratio"), 1.0, 2e-4) << p << json;
+  EXPECT_NEAR(jsonNumber(json, "eta_star") / jsonNumber(p, "eta_star"), 1.0, 5e-6) << p << json;
+  EXPECT_NEAR(jsonNumber(json, "m_eff_ratio") / jsonNumber(p, "m_eff_ratio"), 1.0, 5e-6) << p << json;
   // Both against the rigid Coulomb model, which neither code's tangential spring quite is (see
   // test_shaken_sphere.cpp): within 1 % and 2 %.
   EXPECT_NEAR(jsonNumber(json, "eta_star") / 0.10637, 1.0, 0.01) << json;

@@ -105,7 +105,8 @@ TEST(HistoryFriction, SphereSlidingOnAWallReachesMuFn) {
 // A sphere resting on a floor that oscillates along x, far below the Coulomb limit (2/7 m a = 0.45 mu F_N)
 // and far below the contact's tangential resonance (200 Hz against 7 kHz): it rolls with the floor, and the
 // wall's tangential force is the spring k_t u plus the damper gamma_t u', where u is the contact point's
-// displacement relative to the floor, computed here from the positions and the integrated spin.
+// displacement relative to the floor, computed here from the positions and the integrated spin about the
+// law's lever arm r - delta/2 (LIGGGHTS' contact point, mid-overlap).
 TEST(HistoryFriction, SphereOnAnOscillatingFloorFeelsTheSpringForce) {
   const double r = 0.005, g = 9.81, mu = 1.0, amplitude = 1e-5, omega = 2.0 * std::numbers::pi * 200.0;
   const double dt = 1e-6;
@@ -129,14 +130,16 @@ TEST(HistoryFriction, SphereOnAnOscillatingFloorFeelsTheSpringForce) {
   // u is known up to the spring's stretch when recording starts; over whole periods of a force with zero
   // mean it has zero mean, which fixes that constant.
   const double x0 = relative();
-  double theta = 0.0, wPrev = sys.particles().w[0].y();
+  // The contact point's travel from the spin, (r - delta/2) w integrated by the trapezoid rule.
+  auto spinSpeed = [&]() { return (r - 0.5 * sys.wallOverlap(0, 4)) * sys.particles().w[0].y(); };
+  double rolled = 0.0, sPrev = spinSpeed();
   std::vector<double> u, kt, force;
   for (int k = 0; k < 10000; ++k) { // two periods
     sys.step();
-    const double w = sys.particles().w[0].y();
-    theta += 0.5 * (w + wPrev) * dt;
-    wPrev = w;
-    u.push_back(relative() - x0 - r * theta);
+    const double sNow = spinSpeed();
+    rolled += 0.5 * (sNow + sPrev) * dt;
+    sPrev = sNow;
+    u.push_back(relative() - x0 - rolled);
     kt.push_back(8.0 * gStar * std::sqrt(r * sys.wallOverlap(0, 4)));
     force.push_back(sys.bedForce().x());
   }
