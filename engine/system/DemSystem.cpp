@@ -748,6 +748,7 @@ void DemSystem::analyticWalls(double t, std::size_t begin, std::size_t end, Wall
 void DemSystem::buildPairIndex() {
   const std::size_t n = particles_.size(), m = hot_.size();
   slots_.resize(m);
+  if (settings_.normalLaw == NormalLaw::LiggghtsHertz) slotHalfOverlap_.resize(m);
   touching_.resize(m);
   firstBegin_.assign(n + 1, 0);
   secondBegin_.assign(n + 1, 0);
@@ -773,6 +774,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   chunkSums_.assign(pairChunks + particleChunks, WallSums{});
   const double* __restrict radius = p.radius.data();
   PairForce* __restrict slots = slots_.data();
+  double* __restrict slotHalf = slotHalfOverlap_.data(); // liggghts-hertz only
   unsigned char* __restrict touch = touching_.data();
 
   // Each pair's force into its own slot.
@@ -783,7 +785,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       touch[k] = 1;
       slots[k].f = fi;
       if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
-      if constexpr (F != FrictionModel::None && shortLever<N>) slots[k].halfOverlap = halfOverlap;
+      if constexpr (F != FrictionModel::None && shortLever<N>) slotHalf[k] = halfOverlap;
     };
     auto skip = [&](std::size_t k) { touch[k] = 0; };
     // Summed on the stack and stored once: neighbouring chunks' sums share cache lines, and the threads run
@@ -801,9 +803,9 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   const int* __restrict secondPairs = secondPairs_.data();
   const bool mesh = walls_.isMesh();
   // The serial emit's lever arm, for bit-identical torques.
-  auto lever = [&](std::size_t i, const PairForce& slot) {
+  auto lever = [&](std::size_t i, std::size_t k) {
     if constexpr (shortLever<N>)
-      return radius[i] - slot.halfOverlap;
+      return radius[i] - slotHalf[k];
     else
       return radius[i];
   };
@@ -819,12 +821,12 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
         const std::size_t k = static_cast<std::size_t>(secondPairs[s]);
         if (!touch[k]) continue;
         f -= slots[k].f;
-        if constexpr (F != FrictionModel::None) tq -= lever(i, slots[k]) * slots[k].nxf;
+        if constexpr (F != FrictionModel::None) tq -= lever(i, k) * slots[k].nxf;
       }
       for (int k = firstBegin[i]; k < firstBegin[i + 1]; ++k) {
         if (!touch[k]) continue;
         f += slots[k].f;
-        if constexpr (F != FrictionModel::None) tq -= lever(i, slots[k]) * slots[k].nxf;
+        if constexpr (F != FrictionModel::None) tq -= lever(i, static_cast<std::size_t>(k)) * slots[k].nxf;
       }
       force[i] = f;
       if constexpr (F != FrictionModel::None) torque[i] = tq;

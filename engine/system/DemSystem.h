@@ -152,11 +152,9 @@ private:
     double normalPower = 0, frictionPower = 0;
     long evaluations = 0, caps = 0;
   };
-  // One output slot of the parallel pair loop: the force on i and n x F_t of a touching pair, and half its
-  // overlap where the law's lever arms are r - delta/2 (liggghts-hertz).
+  // One output slot of the parallel pair loop: the force on i and n x F_t of a touching pair.
   struct PairForce {
     Vec3 f, nxf;
-    double halfOverlap = 0;
   };
   template <NormalLaw N> void dispatchFriction(double t);
   template <NormalLaw N, FrictionModel F> void computeForces(double t);
@@ -285,6 +283,9 @@ private:
   // the ledger are combined in chunk order by both loops, so every number is independent of the threads.
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PairForce> slots_;
+  // liggghts-hertz, whose lever arms are r - delta/2: half of each slot's overlap, beside the slots so that
+  // the other laws' slots stay 48 bytes (at 10^5 spheres the per-particle sums stream them from memory).
+  std::vector<double> slotHalfOverlap_;
   std::vector<unsigned char> touching_; // per pair, this step: the sums read these bytes, not hot_
   std::vector<int> firstBegin_;         // pairs (i, *) are [firstBegin_[i], firstBegin_[i + 1])
   std::vector<int> secondBegin_;    // pairs (*, j) are secondPairs_[secondBegin_[j] ... secondBegin_[j + 1])
