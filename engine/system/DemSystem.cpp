@@ -335,10 +335,6 @@ int DemSystem::pairKind(int i, int j) {
   return it->second;
 }
 
-// A new contact takes its approach speed now. Paper Eq. (12) leaves open what happens when a contact that
-// began slowly (a resting bed) is struck hard later: with the first-touch speed kept, its damping would stay
-// enormous and unphysical. pdamp treats a faster approach during the contact as a new impact: d_dot_a rises
-// to it. A single binary impact only slows down while compressing, so it is unaffected.
 // Only Gonthier's damping reads the approach speed after first touch (the other laws take one constant e per
 // pair, and the sticking law's damping ratio is set at first touch), so only it re-reads a faster approach.
 template <NormalLaw N> constexpr bool raisesApproach = N == NormalLaw::Gonthier;
@@ -354,6 +350,10 @@ template <NormalLaw N> inline double leverArm(double r, double overlap) {
     return r;
 }
 
+// A new contact takes its approach speed now. Paper Eq. (12) leaves open what happens when a contact that
+// began slowly (a resting bed) is struck hard later: with the first-touch speed kept, its damping would stay
+// enormous and unphysical. pdamp treats a faster approach during the contact as a new impact: d_dot_a rises
+// to it. A single binary impact only slows down while compressing, so it is unaffected.
 template <FrictionModel F>
 void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const PairProperties& pp) const {
   const double va = std::max(overlapRate, kApproachSpeedFloor);
