@@ -5,13 +5,14 @@
 // builds of a changed contact law or data layout comparable even when they part after a few periods.
 // Median of `runs`.
 //
-//   build/bench/bench_contacts [runs] [F Gamma] [steps] [state file]
-// With a state file the frozen state is read from it if it exists, else computed and written to it: builds
-// whose contact loop is altered for a measurement (and would settle the bed differently) then time the
-// same contacts.
+//   build/bench/bench_contacts [runs] [F Gamma] [steps] [state.csv]
+// With a state file (StateFile.h) the frozen state is read from it if it exists, else computed and written
+// to it: builds whose contact loop is altered for a measurement (and would shake the bed differently) then
+// time the same contacts.
 #include "scenarios/BedPreparation.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/ScenarioLoader.h"
+#include "scenarios/StateFile.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,35 +29,18 @@ int main(int argc, char** argv) {
   const std::string f = argc > 3 ? argv[2] : "40", gamma = argc > 3 ? argv[3] : "1";
   const long steps = argc > 4 ? std::atol(argv[4]) : 200000;
   const std::string file = std::string(PDAMP_SOURCE_DIR) + "/bench/peers/liggghts/baseline_liggghts.yaml";
-  const Scenario s = loadScenarioFile(file, {"excitation.frequency_hz=" + f, "excitation.gamma=" + gamma});
+  const std::string stateFile = argc > 5 ? argv[5] : "";
+  std::vector<std::string> overrides = {"excitation.frequency_hz=" + f, "excitation.gamma=" + gamma};
+  const bool reuse = !stateFile.empty() && std::ifstream(stateFile).good();
+  // A saved state is read as the scenario's initial state (StateFile.h), with the loader's checks.
+  if (reuse) overrides.push_back("initial_state.file=" + stateFile);
+  const Scenario s = loadScenarioFile(file, overrides);
   const ModelSetup m = makeModelSetup(s);
   const TimeStepChoice dt = chooseTimeStep(s, m, s.excitation);
-  const std::string stateFile = argc > 5 ? argv[5] : "";
-  BedState frozen;
-  auto io = [&](auto& stream, auto op) {
-    for (std::vector<double>* a : {&frozen.radius, &frozen.density})
-      op(stream, reinterpret_cast<char*>(a->data()),
-         static_cast<std::streamsize>(a->size() * sizeof(double)));
-    op(stream, reinterpret_cast<char*>(frozen.material.data()),
-       static_cast<std::streamsize>(frozen.material.size() * sizeof(int)));
-    for (std::vector<Vec3>* a : {&frozen.x, &frozen.v, &frozen.w})
-      op(stream, reinterpret_cast<char*>(a->data()), static_cast<std::streamsize>(a->size() * sizeof(Vec3)));
-  };
-  std::ifstream in(stateFile, std::ios::binary);
-  if (!stateFile.empty() && in) {
-    std::size_t n = 0;
-    in.read(reinterpret_cast<char*>(&n), sizeof n);
-    frozen.radius.resize(n);
-    frozen.density.resize(n);
-    frozen.material.resize(n);
-    frozen.x.resize(n);
-    frozen.v.resize(n);
-    frozen.w.resize(n);
-    io(in, [](std::ifstream& st, char* p, std::streamsize k) { st.read(p, k); });
-  } else {
+  const PreparedBed bed = prepareBed(s, m);
+  BedState frozen = bed.state;
+  if (!reuse) {
     // The settled bed shaken for two periods of the point, then its state relative to the container.
-    const PreparedBed bed = prepareBed(s, m);
-    frozen = bed.state;
     DemSystem shaken = pointSystem(m, bed.state, s.excitation, dt.dt, 1);
     shaken.run(std::lround(2.0 / (s.excitation.frequencyHz * dt.dt)));
     const Vec3 c = shaken.motion().position(shaken.time());
@@ -66,12 +50,7 @@ int main(int argc, char** argv) {
       frozen.v[i] = shaken.particles().v[i] - vc;
       frozen.w[i] = shaken.particles().w[i];
     }
-    if (!stateFile.empty()) {
-      std::ofstream out(stateFile, std::ios::binary);
-      const std::size_t n = frozen.size();
-      out.write(reinterpret_cast<const char*>(&n), sizeof n);
-      io(out, [](std::ofstream& st, char* p, std::streamsize k) { st.write(p, k); });
-    }
+    if (!stateFile.empty()) writeStateFile(stateFile, frozen); // 17 digits: read back exactly
   }
 
   std::vector<double> ns;
