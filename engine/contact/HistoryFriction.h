@@ -32,7 +32,7 @@ inline Vec3 historyFriction(SpringState& s, const Vec3& n, const Vec3& vt, doubl
     ft -= gammat * vt;
   }
   const double energy = kt > 0.0 ? 0.5 * kt * s.xi.squaredNorm() : 0.0;
-  power += -ft.dot(vt) - (energy - s.energy) * (1.0 / dt); // as the lanes (DemSystem), which hoist 1 / dt
+  power += -ft.dot(vt) - (energy - s.energy) * (1.0 / dt); // as the lanes (DemSystem), which hold 1 / dt
   s.energy = energy;
   return ft;
 }

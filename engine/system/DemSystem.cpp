@@ -98,7 +98,7 @@ void checkLawCombination(const DemSettings& s, const PairTable& table) {
 DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls walls, SineMotion motion,
                      DemSettings settings, double startTime)
     : particles_(std::move(particles)), table_(std::move(table)), walls_(std::move(walls)), motion_(motion),
-      settings_(settings), rotation_(settings.friction != FrictionModel::None),
+      settings_(settings), invDt_(1.0 / settings.dt), rotation_(settings.friction != FrictionModel::None),
       integrator_(makeIntegrator(settings.integrator)), time_(startTime) {
   checkLawCombination(settings_, table_);
   const std::size_t n = particles_.size();
@@ -262,7 +262,7 @@ bool DemSystem::refreshPairs() {
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const PairContact& c = pairs_[k];
     const double rSum = pairKinds_[static_cast<std::size_t>(c.kind)].rSum;
-    hot_[k] = {c.i, c.j, rSum * rSum, c.h.touching};
+    hot_[k] = {c.i, c.j, rSum * rSum, c.h.touching, c.kind};
   }
   return true;
 }
@@ -440,7 +440,8 @@ void DemSystem::initForces(std::size_t begin, std::size_t end) {
 struct DemSystem::LaneGroup {
   int count = 0;
   std::size_t k[lanes::kLanes];
-  Vec3 d[lanes::kLanes]; // x_i - x_j
+  int i[lanes::kLanes], j[lanes::kLanes], kind[lanes::kLanes]; // from the HotPair, not pairs_[k]
+  Vec3 d[lanes::kLanes];                                       // x_i - x_j
   double dist2[lanes::kLanes];
 };
 
@@ -474,6 +475,9 @@ void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums
     }
     hp.touching = true;
     g.k[g.count] = k;
+    g.i[g.count] = hp.i;
+    g.j[g.count] = hp.j;
+    g.kind[g.count] = hp.kind;
     g.d[g.count] = d;
     g.dist2[g.count] = dist2;
     if (++g.count == lanes::kLanes) {
@@ -568,7 +572,7 @@ inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes]
   xi = {lanes::select(slides, shrink * xi.x, xi.x), lanes::select(slides, shrink * xi.y, xi.y),
         lanes::select(slides, shrink * xi.z, xi.z)};
   const Real energy = lanes::select(kt > 0.0, 0.5 * kt * lanes::dot(xi, xi), lanes::splat(0.0));
-  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) * (1.0 / dt);
+  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) * invDt_;
   for (int l = 0; l < count; ++l) {
     SpringState& sp = *springs[l];
     sp.xi = Vec3(xi.x[l], xi.y[l], xi.z[l]);
@@ -612,19 +616,21 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   const int count = g.count;
   for (int l = count; l < kLanes; ++l) {
     g.k[l] = g.k[0];
+    g.i[l] = g.i[0];
+    g.j[l] = g.j[0];
+    g.kind[l] = g.kind[0];
     g.d[l] = g.d[0];
     g.dist2[l] = g.dist2[0];
   }
   lanes::Vec d, vRel, spin, spinSum;
   Real dist2, rSum;
   for (int l = 0; l < kLanes; ++l) {
-    const PairContact& c = pairs[g.k[l]];
-    const std::size_t i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    const std::size_t i = static_cast<std::size_t>(g.i[l]), j = static_cast<std::size_t>(g.j[l]);
     d.x[l] = g.d[l].x();
     d.y[l] = g.d[l].y();
     d.z[l] = g.d[l].z();
     dist2[l] = g.dist2[l];
-    rSum[l] = kinds[c.kind].rSum;
+    rSum[l] = kinds[g.kind[l]].rSum;
     const Vec3 dv = v[i] - v[j];
     vRel.x[l] = dv.x();
     vRel.y[l] = dv.y();
@@ -656,7 +662,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   // Per contact, in pair order: the overlap guard and the approach speed (Gonthier's damping, e(v)).
   for (int l = 0; l < count; ++l) {
     PairContact& c = pairs[g.k[l]];
-    const double rStar = kinds[c.kind].rStar;
+    const double rStar = kinds[g.kind[l]].rStar;
     if (overlap[l] > settings_.maxOverlapRatio * rStar) overlapFailure(overlap[l], rStar, c.i, c.j, t);
     if (!c.h.touching || (raisesApproach<N> && overlapRate[l] > c.h.approachSpeed))
       updateApproach<F>(c.h, overlapRate[l],
@@ -665,7 +671,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   }
   // The laws' inputs, built in registers (lanes::gather).
   auto contact = [&](int l) -> const PairContact& { return pairs[g.k[l]]; };
-  auto kind = [&](int l) -> const PairConstants& { return kinds[contact(l).kind]; };
+  auto kind = [&](int l) -> const PairConstants& { return kinds[g.kind[l]]; };
   LaneLaw law{};
   law.k = lanes::gather([&](int l) { return kind(l).law.k; });
   law.damping = lanes::gather([&](int l) { return kind(l).law.damping; });
@@ -703,7 +709,8 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
       fi += ft;
       torque = n.cross(ft);
     }
-    emit(g.k[l], fi, torque, halfOverlap[l]);
+    emit(g.k[l], static_cast<std::size_t>(g.i[l]), static_cast<std::size_t>(g.j[l]), fi, torque,
+         halfOverlap[l]);
   }
 }
 
@@ -712,9 +719,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::serialPairForces(double 
   const double* __restrict radius = p.radius.data();
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
-  const HotPair* __restrict hot = hot_.data();
-  auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf, double halfOverlap) {
-    const std::size_t i = static_cast<std::size_t>(hot[k].i), j = static_cast<std::size_t>(hot[k].j);
+  auto emit = [&](std::size_t, std::size_t i, std::size_t j, const Vec3& fi, const Vec3& nxf,
+                  double halfOverlap) {
     force[i] += fi;
     force[j] -= fi;
     if constexpr (F != FrictionModel::None && shortLever<N>) {
@@ -781,7 +787,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   auto pairTask = [&](int c) {
     const std::size_t begin = static_cast<std::size_t>(c) * kPairChunk;
     const std::size_t end = std::min(pairCount, begin + kPairChunk);
-    auto emit = [&](std::size_t k, const Vec3& fi, const Vec3& nxf, double halfOverlap) {
+    auto emit = [&](std::size_t k, std::size_t, std::size_t, const Vec3& fi, const Vec3& nxf,
+                    double halfOverlap) {
       touch[k] = 1;
       slots[k].f = fi;
       if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
@@ -993,21 +1000,17 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     g.n[l] = g.n[0];
     g.overlap[l] = g.overlap[0];
   }
-  lanes::Vec nrm, vRel;
-  Real overlap, radius;
-  for (int l = 0; l < kLanes; ++l) {
-    const std::size_t i = g.i[l];
-    nrm.x[l] = g.n[l].x();
-    nrm.y[l] = g.n[l].y();
-    nrm.z[l] = g.n[l].z();
-    overlap[l] = g.overlap[l];
-    radius[l] = p.radius[i];
-    Vec3 v = p.v[i] - wallVelocity_;
-    if constexpr (F != FrictionModel::None)
-      v -= leverArm<N>(p.radius[i], g.overlap[l]) * p.w[i].cross(g.n[l]);
-    vRel.x[l] = v.x();
-    vRel.y[l] = v.y();
-    vRel.z[l] = v.z();
+  // The contacts' geometry and velocities, built in registers (lanes::gather).
+  const lanes::Vec nrm = lanes::gatherVec([&](int l) -> const Vec3& { return g.n[l]; });
+  const Real overlap = lanes::gather([&](int l) { return g.overlap[l]; });
+  const Real radius = lanes::gather([&](int l) { return p.radius[g.i[l]]; });
+  const lanes::Vec vWall = {lanes::splat(wallVelocity_.x()), lanes::splat(wallVelocity_.y()),
+                            lanes::splat(wallVelocity_.z())};
+  lanes::Vec vRel = lanes::gatherVec([&](int l) -> const Vec3& { return p.v[g.i[l]]; }) - vWall;
+  const Real arm = shortLever<N> ? radius - 0.5 * overlap : radius; // leverArm<N>, lane by lane
+  if constexpr (F != FrictionModel::None) {
+    vRel =
+        vRel - arm * lanes::cross(lanes::gatherVec([&](int l) -> const Vec3& { return p.w[g.i[l]]; }), nrm);
   }
   const Real overlapRate = -lanes::dot(vRel, nrm);
 
@@ -1047,7 +1050,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
     Vec3 fi(f.x[l], f.y[l], f.z[l]);
     if constexpr (F == FrictionModel::Sliding || F == FrictionModel::History) {
       sums.frictionPower += frictionPower[l];
-      p.torque[i] -= leverArm<N>(radius[l], overlap[l]) * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
+      p.torque[i] -= arm[l] * Vec3(nxf.x[l], nxf.y[l], nxf.z[l]);
     } else if constexpr (F == FrictionModel::Sticking) { // the spring law, one contact at a time
       const Vec3 ft = tangentialForce<F>(*g.c[l], g.n[l], Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), fn[l],
                                          overlap[l], wallKt_[i], wallMt_[i], wallFrictionCap_[i],

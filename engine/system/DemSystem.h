@@ -195,6 +195,7 @@ private:
   ContainerWalls walls_;
   SineMotion motion_;
   DemSettings settings_;
+  double invDt_; // 1 / dt, computed once: a division per group of contacts otherwise
   bool rotation_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<Broadphase> broadphase_;
@@ -208,12 +209,13 @@ private:
     int i, j;
     double rSum2;  // (r_i + r_j)^2
     bool touching; // mirrors pairs_[k].h.touching
+    int kind;      // as pairs_[k].kind, in the padding: the lanes then need no load of pairs_[k] to start
   };
   std::vector<HotPair> hot_;
   // Candidate pairs [begin, end) in order: a pair that stopped touching is released and passed to skip(k);
   // the touching ones are evaluated lanes::kLanes at a time (pairLanes) and passed in pair order to
-  // emit(k, force on i, n x F_t). The serial and the threaded loop call it on the same fixed chunks, so the
-  // groups, and with them every number, are the same whatever the thread count.
+  // emit(k, i, j, force on i, n x F_t, delta/2). The serial and the threaded loop call it on the same fixed
+  // chunks, so the groups, and with them every number, are the same whatever the thread count.
   template <NormalLaw N, FrictionModel F, class Emit, class Skip>
   void pairRange(std::size_t begin, std::size_t end, double t, WallSums& sums, Emit& emit, Skip& skip);
   struct LaneGroup; // up to lanes::kLanes touching pairs (DemSystem.cpp)
