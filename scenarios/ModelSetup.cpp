@@ -158,6 +158,8 @@ ModelSetup makeModelSetup(const Scenario& s) {
   m.settings.integrator = s.simulation.integrator == IntegratorKind::VelocityVerlet
                               ? IntegratorChoice::VelocityVerlet
                               : IntegratorChoice::Gear5;
+  m.settings.containerPath =
+      s.simulation.liggghtsWiggle ? ContainerPath::VelocitySteps : ContainerPath::Exact;
   m.settings.gravity = m.toContainer(s.gravity);
   // Bed preparation runs on the threads asked for explicitly; a point resolves `auto` when it starts.
   m.settings.threads = std::max(1, s.simulation.threads);
@@ -242,6 +244,10 @@ ModelSetup makeModelSetup(const Scenario& s) {
   m.choices.emplace_back(std::string("integrator: ") + (m.settings.integrator == IntegratorChoice::Gear5
                                                             ? "Gear fifth-order predictor-corrector"
                                                             : "velocity Verlet"));
+  if (s.simulation.liggghtsWiggle)
+    m.choices.emplace_back(
+        "container path: as LIGGGHTS's fix move/mesh wiggle, advanced by V cos(Omega t) dt "
+        "per step (drifts from X sin(Omega t) by up to V dt; simulation.container_path)");
   return m;
 }
 

@@ -118,6 +118,9 @@ struct SimulationSpec {
   int discardPeriods = 5;
   int realisations = 1; // independently filled beds (seeds seed, seed + 1, ...) per excitation point
   IntegratorKind integrator = IntegratorKind::Gear5;
+  // container_path: liggghts-wiggle moves the container as LIGGGHTS's `fix move/mesh wiggle` does, by its
+  // velocity times dt per step, instead of exactly (ContainerPath::VelocitySteps): for side-by-side runs.
+  bool liggghtsWiggle = false;
   std::optional<double> dt;     // empty: `dt: auto` or `dt: {steps_per_contact: N}`
   double stepsPerContact = 0.0; // > 0: dt = t_c / N from the auto rule's contact time (`dt` is then empty)
   unsigned long seed = 1;

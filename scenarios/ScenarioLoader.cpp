@@ -872,7 +872,8 @@ private:
   }
 
   SimulationSpec simulation(const Entry& e) const {
-    requireMap(e, {"periods", "discard_periods", "integrator", "dt", "seed", "realisations", "threads"});
+    requireMap(e, {"periods", "discard_periods", "integrator", "container_path", "dt", "seed", "realisations",
+                   "threads"});
     SimulationSpec s;
     if (auto r = find(e, "realisations"))
       s.realisations = integer(*r, "an integer >= 1 (independently filled beds per point)",
@@ -896,6 +897,8 @@ private:
       s.integrator =
           choice(*i, {"gear5", "verlet"}) == "gear5" ? IntegratorKind::Gear5 : IntegratorKind::VelocityVerlet;
     }
+    if (auto c = find(e, "container_path"))
+      s.liggghtsWiggle = choice(*c, {"exact", "liggghts-wiggle"}) == "liggghts-wiggle";
     if (auto dt = find(e, "dt")) {
       if (dt->node.IsScalar() && dt->node.Scalar() == "auto") {
         s.dt.reset();

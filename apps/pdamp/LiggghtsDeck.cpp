@@ -83,13 +83,27 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   // frozen (no integrator), and the mesh's velocity stays set for the set-up of the main run. The mesh's
   // clock goes on from that step: step j of the main run is pdamp's time (j + 1) dt, and its force is
   // labelled so (bench/peers/liggghts/side_by_side.py). The particles therefore start from pdamp's state
-  // after its first step, at t = dt (the mesh then at X sin(Omega dt)): started from the state at t = 0,
-  // their own motion ran one step behind the drive (two spheres pressed together by 2e-7 m against a wall
-  // parted from pdamp's forces by 4e-2 of the rms force over the first eighth of a period).
-  const Vec3 preStep = std::sin(omega * d.timeStep.dt) * e.amplitude * dir;
+  // after its first step, at t = dt: started from the state at t = 0, their own motion ran one step behind
+  // the drive (two spheres pressed together by 2e-7 m against a wall parted from pdamp's forces by 4e-2 of
+  // the rms force over the first eighth of a period).
   DemSystem first = pointSystem(m, bed, e, d.timeStep.dt, 1);
   first.step();
-  const ParticleSet& start = first.particles(); // inertial frame, the container at X sin(Omega dt)
+  const ParticleSet& start = first.particles(); // inertial frame
+  // The container after that step: X sin(Omega dt) on the exact path, V cos(Omega dt) dt on LIGGGHTS's
+  // (the mesh's `run 1` step below moves it there too).
+  const Vec3 preStep = first.containerPosition();
+  // wiggle advances the mesh by its velocity times dt each step (measured: a sphere pressed against a wall
+  // normal to the drive follows LIGGGHTS to 2.5e-5 of the rms force with pdamp's container moved so, against
+  // 9e-2 with it at X sin(Omega t)); X sin(Omega t) is the exact path.
+  if (!s.simulation.liggghtsWiggle) {
+    char note[320];
+    std::snprintf(note, sizeof note,
+                  "container path: LIGGGHTS's wiggle advances the mesh by V cos(Omega t) dt per step, which "
+                  "drifts from pdamp's X sin(Omega t) by up to V dt = %.3g m; set "
+                  "simulation.container_path: liggghts-wiggle for the same path",
+                  e.amplitude * omega * d.timeStep.dt);
+    d.notes.push_back(note);
+  }
 
   // Atom types: one per particle material (pdamp's index + 1), then the container's material, as its own
   // type even when a particle group shares the material.

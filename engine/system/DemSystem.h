@@ -36,6 +36,11 @@ enum class FrictionModel { None, Sliding, Sticking, History };
 // (bench/bench_scaling).
 inline constexpr int kParallelMinParticles = 4000;
 enum class IntegratorChoice { Gear5, VelocityVerlet };
+// Where the container is at each force evaluation. Exact: motion.position(t). VelocitySteps: as LIGGGHTS
+// 3.8's `fix move/mesh ... wiggle` moves its mesh, by motion.velocity(t) dt per step from the start position
+// (first order: x drifts from X sin(Omega t) by up to V dt, about half a steel contact's overlap at 40 Hz,
+// Gamma 1). Only for running side by side with LIGGGHTS from the same start.
+enum class ContainerPath { Exact, VelocitySteps };
 
 struct DemSettings {
   NormalLaw normalLaw = NormalLaw::Gonthier;
@@ -45,6 +50,7 @@ struct DemSettings {
   double mu = 0.1;
   double tau = 1000.0; // tanh regularisation [s/m]
   IntegratorChoice integrator = IntegratorChoice::Gear5;
+  ContainerPath containerPath = ContainerPath::Exact;
   double dt = 1e-6;
   Vec3 gravity = Vec3(0, 0, -9.81);
   double skin = 0.0;             // Verlet skin [m]; 0 picks 0.1 x the smallest radius
@@ -102,6 +108,8 @@ public:
   const Vec3& bedForce() const { return bedForce_; }
   // The container's speed along its direction at the last force evaluation, motion().speed(time()) [m/s].
   double containerSpeed() const { return wallSpeed_; }
+  // Where the container was at the last force evaluation (motion().position(time()) on the exact path).
+  const Vec3& containerPosition() const { return wallOrigin_; }
   const EnergyTotals& energyTotals() const { return totals_; }
   EnergyState energyState() const;
 
@@ -268,6 +276,9 @@ private:
   Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
   // Container position and velocity at the time of the current force evaluation (set by computeForces).
   Vec3 wallOrigin_ = Vec3::Zero(), wallVelocity_ = Vec3::Zero();
+  // ContainerPath::VelocitySteps: the container's position and the time it was last advanced to.
+  Vec3 steppedOrigin_ = Vec3::Zero();
+  double steppedTime_ = 0.0;
   double wallSpeed_ = 0.0;
   std::vector<NormalLawCoefficients> wallLaw_;
   std::vector<double> wallKt_, wallMt_;

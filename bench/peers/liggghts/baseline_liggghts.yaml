@@ -15,4 +15,4 @@ materials:
 contact: {normal: liggghts-hertz, restitution: 0.8, friction: {mu: 0.1}}
 excitation: {direction: [1, 0, 0], frequency_hz: 40, gamma: 1}
 gravity: [0, 0, -9.81]
-simulation: {periods: 25, discard_periods: 5, integrator: verlet, dt: auto, seed: 1}
+simulation: {periods: 25, discard_periods: 5, integrator: verlet, container_path: liggghts-wiggle, dt: auto, seed: 1}
