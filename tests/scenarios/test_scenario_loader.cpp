@@ -501,3 +501,24 @@ TEST(ScenarioLoaderErrors, OverriddenValuesAreValidatedLikeTheFile) {
 
 } // namespace
 } // namespace pdamp
+
+namespace pdamp {
+namespace {
+
+TEST(ScenarioLoader, ContainerPathIsExactUnlessLiggghtsWiggleIsAsked) {
+  EXPECT_FALSE(load(kValid).simulation.liggghtsWiggle);
+  EXPECT_FALSE(load(kValid, {"simulation.container_path=exact"}).simulation.liggghtsWiggle);
+  EXPECT_TRUE(load(kValid, {"simulation.container_path=liggghts-wiggle"}).simulation.liggghtsWiggle);
+  try {
+    load(kValid, {"simulation.container_path=euler"});
+    ADD_FAILURE() << "no InputError for container_path: euler";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.key(), "simulation.container_path") << what;
+    EXPECT_NE(what.find("exact"), std::string::npos) << what;
+    EXPECT_NE(what.find("liggghts-wiggle"), std::string::npos) << what;
+  }
+}
+
+} // namespace
+} // namespace pdamp
