@@ -327,8 +327,8 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
   // speed).
   auto settleSettings = [&](double fallHeight, double dampingFactor) {
     DemSettings d = m.settings;
-    d.containerPath =
-        ContainerPath::Exact; // simulation.container_path is the excitation run's, not the fill's
+    // simulation.container_path is the excitation run's, not the fill's.
+    d.containerPath = ContainerPath::Exact;
     const double g = gravity.norm() > 0.0 ? gravity.norm() : kStandardGravity;
     const double vFall = referenceImpactSpeed(0.0, g, fallHeight);
     const double a = dampingFactor >= 0.0 ? dampingFactor : maxDampingFactor(m, 2.0 * vFall);
