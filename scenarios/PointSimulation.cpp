@@ -28,7 +28,7 @@ ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
   ModeSnapshot snap;
   snap.time = sys.time();
   snap.crossing = halfPeriod % 2 == 0 ? Crossing::PlusV : Crossing::MinusV;
-  const Vec3 c = sys.motion().position(sys.time());
+  const Vec3 c = sys.containerPosition(); // motion().position(time()) on the exact path
   // The recorded step is the one nearest the crossing; label the velocity by the crossing, not by the
   // step's rounding.
   snap.containerVelocity =

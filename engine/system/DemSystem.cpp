@@ -181,7 +181,7 @@ long DemSystem::broadphaseRebuilds() const {
 
 double DemSystem::wallOverlap(int i, int w) const {
   const std::size_t k = static_cast<std::size_t>(i);
-  const Vec3 p = particles_.x[k] - motion_.position(time_);
+  const Vec3 p = particles_.x[k] - wallOrigin_;
   return walls_.boxes()[static_cast<std::size_t>(compartment_[k])].overlap(w, p, particles_.radius[k]);
 }
 
@@ -1115,7 +1115,7 @@ EnergyState DemSystem::energyState() const {
         normalStoredEnergy(settings_.normalLaw, pairKinds_[static_cast<std::size_t>(c.kind)].law.k, overlap);
     s.stored += c.h.spring.energy;
   }
-  const Vec3 c0 = motion_.position(time_);
+  const Vec3 c0 = wallOrigin_; // where the last evaluation had the walls (the path's, not the sine's)
   auto elastic = [&](std::size_t i, double overlap) {
     return normalStoredEnergy(settings_.normalLaw, wallLaw_[i].k, overlap);
   };
