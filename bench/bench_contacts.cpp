@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     // The settled bed shaken for two periods of the point, then its state relative to the container.
     DemSystem shaken = pointSystem(m, bed.state, s.excitation, dt.dt, 1);
     shaken.run(std::lround(2.0 / (s.excitation.frequencyHz * dt.dt)));
-    const Vec3 c = shaken.motion().position(shaken.time());
+    const Vec3& c = shaken.containerPosition(); // the scenario's container path, not always the sine's
     const Vec3 vc = shaken.motion().velocity(shaken.time());
     for (std::size_t i = 0; i < frozen.size(); ++i) {
       frozen.x[i] = shaken.particles().x[i] - c;

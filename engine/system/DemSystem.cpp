@@ -99,8 +99,8 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
                      DemSettings settings, double startTime)
     : particles_(std::move(particles)), table_(std::move(table)), walls_(std::move(walls)), motion_(motion),
       settings_(settings), invDt_(1.0 / settings.dt), rotation_(settings.friction != FrictionModel::None),
-      integrator_(makeIntegrator(settings.integrator)), steppedOrigin_(motion.position(startTime)),
-      steppedTime_(startTime), time_(startTime) {
+      integrator_(makeIntegrator(settings.integrator)), wallOrigin_(motion.position(startTime)),
+      time_(startTime) {
   checkLawCombination(settings_, table_);
   const std::size_t n = particles_.size();
   double rMin = std::numeric_limits<double>::max(), rMax = 0.0;
@@ -855,11 +855,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) 
   wallSpeed_ = motion_.speed(t);
   wallVelocity_ = wallSpeed_ * motion_.direction(); // motion_.velocity(t)
   if (settings_.containerPath == ContainerPath::VelocitySteps) {
-    if (t != steppedTime_) { // one advance per step; the initial evaluation sees the start position
-      steppedOrigin_ += settings_.dt * wallVelocity_;
-      steppedTime_ = t;
-    }
-    wallOrigin_ = steppedOrigin_;
+    // One advance per step (t = time() + dt); the initial evaluation (t = time()) keeps the start position.
+    if (t != time_) wallOrigin_ += settings_.dt * wallVelocity_;
   } else {
     wallOrigin_ = motion_.position(t);
   }

@@ -274,11 +274,9 @@ private:
   std::vector<MeshHistory> meshNext_;
   std::vector<MeshContact> meshContacts_;
   Aabb escapeBounds_; // mesh walls: a centre outside these has left the container
-  // Container position and velocity at the time of the current force evaluation (set by computeForces).
+  // Container position and velocity at the time of the current force evaluation (set by computeForces; the
+  // position starts at motion.position(startTime), from which ContainerPath::VelocitySteps advances it).
   Vec3 wallOrigin_ = Vec3::Zero(), wallVelocity_ = Vec3::Zero();
-  // ContainerPath::VelocitySteps: the container's position and the time it was last advanced to.
-  Vec3 steppedOrigin_ = Vec3::Zero();
-  double steppedTime_ = 0.0;
   double wallSpeed_ = 0.0;
   std::vector<NormalLawCoefficients> wallLaw_;
   std::vector<double> wallKt_, wallMt_;
