@@ -301,8 +301,17 @@ Hid createTable(hid_t group, const char* name, hid_t fileType, hsize_t cols, con
   return ds;
 }
 
+// The transfer list of the per-point rows. HDF5's default type-conversion buffer is 1 MiB, allocated zeroed
+// for each write that converts (the variable-length strings): for a one-row write that is page faults only,
+// and they made appending a point cost some 20 ms. One row needs a few hundred bytes.
+Hid rowTransfer(const std::string& path) {
+  Hid dxpl = own(H5Pcreate(H5P_DATASET_XFER), H5Pclose, path, "cannot set up the row transfer");
+  check(H5Pset_buffer(dxpl.get(), 64 * 1024, nullptr, nullptr), path, "cannot set up the row transfer");
+  return dxpl;
+}
+
 void writeRow(hid_t ds, hsize_t row, hsize_t cols, hid_t memType, const void* buf, const std::string& path,
-              const char* name) {
+              const char* name, hid_t dxpl) {
   const std::string what = std::string("cannot append to dataset /points/") + name;
   const int rank = cols > 1 ? 2 : 1;
   const hsize_t dims[2] = {row + 1, cols};
@@ -311,7 +320,7 @@ void writeRow(hid_t ds, hsize_t row, hsize_t cols, hid_t memType, const void* bu
   const hsize_t start[2] = {row, 0}, count[2] = {1, cols};
   check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path, what);
   const Hid memSpace = simpleSpace(rank, count, nullptr, path);
-  check(H5Dwrite(ds, memType, memSpace.get(), fileSpace.get(), H5P_DEFAULT, buf), path, what);
+  check(H5Dwrite(ds, memType, memSpace.get(), fileSpace.get(), dxpl, buf), path, what);
 }
 
 // Reads rows [0, rows) of /points/<name> (cols values per row) into buf.
@@ -504,7 +513,7 @@ struct ResultsWriter::Impl {
   Hid direction, seed, steps;
   std::array<Hid, kIntFields.size()> ints;
   Hid caseLabel, drift;
-  Hid stringType;
+  Hid stringType, rowTransfer;
   std::size_t count = 0;
   bool open = false;
   std::set<std::size_t> seriesWritten;
@@ -587,6 +596,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& heade
   w.points = createGroup(root, "points", path);
   const hid_t g = w.points.get();
   w.stringType = stringType(path);
+  w.rowTransfer = rowTransfer(path);
   for (std::size_t i = 0; i < kDoubleFields.size(); ++i)
     w.doubles[i] = createTable(g, kDoubleFields[i].name, H5T_IEEE_F64LE, 1, kDoubleFields[i].units, path);
   for (std::size_t i = 0; i < kStringFields.size(); ++i)
@@ -631,6 +641,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& heade
   w.points = openGroup(root, "points", path);
   const hid_t g = w.points.get();
   w.stringType = stringType(path);
+  w.rowTransfer = rowTransfer(path);
   auto open = [&](const char* name) {
     return own(H5Dopen2(g, name, H5P_DEFAULT), H5Dclose, path, std::string("cannot open /points/") + name);
   };
@@ -678,23 +689,25 @@ std::size_t ResultsWriter::appendPoint(const PointRecord& point) {
   const std::string& path = w.path;
   for (std::size_t i = 0; i < kDoubleFields.size(); ++i)
     writeRow(w.doubles[i].get(), row, 1, H5T_NATIVE_DOUBLE, &(point.*kDoubleFields[i].member), path,
-             kDoubleFields[i].name);
+             kDoubleFields[i].name, w.rowTransfer.get());
   for (std::size_t i = 0; i < kStringFields.size(); ++i) {
     const char* c = (point.*kStringFields[i].member).c_str();
-    writeRow(w.strings[i].get(), row, 1, w.stringType.get(), &c, path, kStringFields[i].name);
+    writeRow(w.strings[i].get(), row, 1, w.stringType.get(), &c, path, kStringFields[i].name,
+             w.rowTransfer.get());
   }
   const std::array<double, 3> dir{point.direction.x(), point.direction.y(), point.direction.z()};
-  writeRow(w.direction.get(), row, 3, H5T_NATIVE_DOUBLE, dir.data(), path, "direction");
-  writeRow(w.seed.get(), row, 1, H5T_NATIVE_UINT64, &point.seed, path, "seed");
-  writeRow(w.steps.get(), row, 1, H5T_NATIVE_INT64, &point.steps, path, "steps");
+  writeRow(w.direction.get(), row, 3, H5T_NATIVE_DOUBLE, dir.data(), path, "direction", w.rowTransfer.get());
+  writeRow(w.seed.get(), row, 1, H5T_NATIVE_UINT64, &point.seed, path, "seed", w.rowTransfer.get());
+  writeRow(w.steps.get(), row, 1, H5T_NATIVE_INT64, &point.steps, path, "steps", w.rowTransfer.get());
   for (std::size_t i = 0; i < kIntFields.size(); ++i) {
     std::int64_t v = point.*kIntFields[i].member;
     if (kIntFields[i].member == &PointRecord::itemId && v < 0) v = static_cast<std::int64_t>(row);
-    writeRow(w.ints[i].get(), row, 1, H5T_NATIVE_INT64, &v, path, kIntFields[i].name);
+    writeRow(w.ints[i].get(), row, 1, H5T_NATIVE_INT64, &v, path, kIntFields[i].name, w.rowTransfer.get());
   }
   const char* label = point.caseLabel.c_str();
-  writeRow(w.caseLabel.get(), row, 1, w.stringType.get(), &label, path, "case_label");
-  writeRow(w.drift.get(), row, 1, H5T_NATIVE_DOUBLE, &point.etaStarDrift, path, "eta_star_drift");
+  writeRow(w.caseLabel.get(), row, 1, w.stringType.get(), &label, path, "case_label", w.rowTransfer.get());
+  writeRow(w.drift.get(), row, 1, H5T_NATIVE_DOUBLE, &point.etaStarDrift, path, "eta_star_drift",
+           w.rowTransfer.get());
   // The count goes last: a reader trusts only the rows it covers.
   setUInt64Attr(w.points.get(), "count", row + 1, path);
   w.flush();
