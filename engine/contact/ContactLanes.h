@@ -15,7 +15,14 @@
 
 namespace pdamp::lanes {
 
+// One register's width of doubles: 8 with AVX-512 (measured 2-5 % faster on the LIGGGHTS comparison's bed
+// than 4 there, docs/performance.md), else 4 (AVX, or pairs of SSE2 registers). The lanes' results do not
+// depend on it, only the speed.
+#if defined(__AVX512F__)
+inline constexpr int kLanes = 8;
+#else
 inline constexpr int kLanes = 4;
+#endif
 using Real = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Mask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double)))); // all ones or zero per lane
 using Bits = std::uint64_t __attribute__((vector_size(kLanes * sizeof(double))));

@@ -589,7 +589,12 @@ template <NormalLaw N, FrictionModel F>
 inline DemSystem::LaneForces DemSystem::laneForces(const LaneLaw& law, int count, const lanes::Vec& vRel,
                                                    const lanes::Vec& nrm, const lanes::Real& overlap,
                                                    const lanes::Real& overlapRate) const {
-  LaneForces r;
+  LaneForces r; // filled here field by field: zeroing it whole (640 bytes at 8 lanes) cost a memset call
+  if constexpr (N != NormalLaw::Gonthier) r.capped = lanes::Mask{};
+  if constexpr (F != FrictionModel::History) { // the sliding law sets them only when mu > 0
+    r.frictionPower = lanes::Real{};
+    r.nxf = {lanes::Real{}, lanes::Real{}, lanes::Real{}};
+  }
   normalLanes<N>(law.k, law.damping, overlap, overlapRate, law.gonthierDamping, law.maxDamping, r.fn,
                  r.normalPower, r.capped);
   r.f = r.fn * nrm;
@@ -673,7 +678,7 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   // The laws' inputs, built in registers (lanes::gather).
   auto contact = [&](int l) -> const PairContact& { return pairs[g.k[l]]; };
   auto kind = [&](int l) -> const PairConstants& { return kinds[g.kind[l]]; };
-  LaneLaw law{};
+  LaneLaw law; // not value-initialised: each law fills the fields it reads (zeroing them all cost a memset)
   law.k = lanes::gather([&](int l) { return kind(l).law.k; });
   law.damping = lanes::gather([&](int l) { return kind(l).law.damping; });
   if constexpr (N == NormalLaw::Gonthier) {
@@ -1029,7 +1034,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
       updateApproach<F>(c, overlapRate[l], table_.get(p.material[i], table_.wallIndex()));
   }
   // The laws' inputs, built in registers (lanes::gather).
-  LaneLaw law{};
+  LaneLaw law; // not value-initialised: each law fills the fields it reads (zeroing them all cost a memset)
   law.k = lanes::gather([&](int l) { return wallLaw_[g.i[l]].k; });
   law.damping = lanes::gather([&](int l) { return wallLaw_[g.i[l]].damping; });
   if constexpr (N == NormalLaw::Gonthier) {

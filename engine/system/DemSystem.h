@@ -235,10 +235,10 @@ private:
     lanes::Real k, damping, gonthierDamping, maxDamping, frictionCap, ktCoeff, historyDamping;
     SpringState* springs[lanes::kLanes];
   };
-  struct LaneForces {
-    lanes::Real fn{}, normalPower{}, frictionPower{};
-    lanes::Mask capped{};
-    lanes::Vec f{}, nxf{};
+  struct LaneForces { // not value-initialised: laneForces sets every field
+    lanes::Real fn, normalPower, frictionPower;
+    lanes::Mask capped;
+    lanes::Vec f, nxf;
   };
   template <NormalLaw N, FrictionModel F>
   [[gnu::always_inline]] LaneForces laneForces(const LaneLaw& law, int count, const lanes::Vec& vRel,
