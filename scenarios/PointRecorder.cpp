@@ -28,7 +28,10 @@ void PointRecorder::begin(const DemSystem& sys, long stepsPerPeriod, long steps)
   const EnergyTotals& t = sys.energyTotals();
   work0_ = t.containerWork;
   normal0_ = t.normalDissipation;
-  friction0_ = t.frictionDissipation;
+  friction0_ = t.frictionWork;
+  const FrictionModel f = sys.settings().friction;
+  springs_ = f == FrictionModel::Sticking || f == FrictionModel::History;
+  spring0_ = springs_ ? sys.energyState().spring : 0.0;
   if (spec_.series) {
     const std::size_t n = static_cast<std::size_t>(steps / spec_.seriesStride) + 1;
     for (auto* v : {&series_.t, &series_.containerForce, &series_.containerVelocity,
@@ -58,7 +61,9 @@ void PointRecorder::sample(const DemSystem& sys) {
   series_.containerAcceleration.push_back(m.acceleration(t));
   series_.containerWork.push_back(e.containerWork - work0_);
   series_.normalDissipation.push_back(e.normalDissipation - normal0_);
-  series_.frictionDissipation.push_back(e.frictionDissipation - friction0_);
+  // As the ledger (balanceBetween): the friction work less what the springs took up since the start.
+  const double spring = springs_ ? sys.energyState().spring : 0.0;
+  series_.frictionDissipation.push_back((e.frictionWork - friction0_) - (spring - spring0_));
   series_.kineticEnergy.push_back(sys.particles().kineticEnergy());
 }
 

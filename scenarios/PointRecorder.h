@@ -59,6 +59,8 @@ private:
   long long perPeriod_ = 0;    // snapshots per period (2 for the crossings)
   long long nextSnapshot_ = 1; // in units of stepsPerPeriod / perPeriod steps after the window starts
   double work0_ = 0, normal0_ = 0, friction0_ = 0; // ledger totals at the window start
+  double spring0_ = 0;                             // the springs' stored energy there
+  bool springs_ = false; // a spring friction law: the series then reads the springs' energy
 };
 
 } // namespace pdamp

@@ -15,8 +15,8 @@
 namespace pdamp {
 
 // s: the contact's spring; n: the normal (j to i); vt: tangential velocity of the contact point of i
-// relative to j. Returns the force on i; adds the dissipated power (work against the relative motion less
-// what the spring stored meanwhile, as for the sticking law).
+// relative to j. Returns the force on i; adds the work against the relative motion, -F_t . v_t (what the
+// spring stores is taken out by the ledger, as for the sticking law: SpringState).
 inline Vec3 historyFriction(SpringState& s, const Vec3& n, const Vec3& vt, double fn, double mu, double kt,
                             double gammat, double dt, double& power) {
   s.xi += dt * vt;
@@ -31,9 +31,7 @@ inline Vec3 historyFriction(SpringState& s, const Vec3& n, const Vec3& vt, doubl
   } else {
     ft -= gammat * vt;
   }
-  const double energy = kt > 0.0 ? 0.5 * kt * s.xi.squaredNorm() : 0.0;
-  power += -ft.dot(vt) - (energy - s.energy) * (1.0 / dt); // as the lanes (DemSystem), which hold 1 / dt
-  s.energy = energy;
+  power += -ft.dot(vt);
   return ft;
 }
 

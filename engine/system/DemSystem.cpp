@@ -98,7 +98,7 @@ void checkLawCombination(const DemSettings& s, const PairTable& table) {
 DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls walls, SineMotion motion,
                      DemSettings settings, double startTime)
     : particles_(std::move(particles)), table_(std::move(table)), walls_(std::move(walls)), motion_(motion),
-      settings_(settings), invDt_(1.0 / settings.dt), rotation_(settings.friction != FrictionModel::None),
+      settings_(settings), rotation_(settings.friction != FrictionModel::None),
       integrator_(makeIntegrator(settings.integrator)), wallOrigin_(motion.position(startTime)),
       time_(startTime) {
   checkLawCombination(settings_, table_);
@@ -367,12 +367,11 @@ void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const Pair
   h.touching = true;
 }
 
-template <FrictionModel F> void DemSystem::release(ContactHistory& h, double& frictionPower) const {
+// A spring that lets go loses what it held: it leaves the stored energy, and the ledger counts it as
+// dissipated (EnergyLedger.h).
+template <FrictionModel F> void DemSystem::release(ContactHistory& h) const {
   h.touching = false;
-  if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) {
-    frictionPower += h.spring.energy / settings_.dt; // a spring that lets go loses what it held
-    h.spring = SpringState{};
-  }
+  if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) h.spring = SpringState{};
 }
 
 // Friction of one contact (sliding or sticking law), the force on body i; adds the dissipated power.
@@ -469,7 +468,7 @@ void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums
     if (dist2 >= hp.rSum2) {
       if (hp.touching) {
         hp.touching = false;
-        release<F>(pairs[k].h, sums.frictionPower);
+        release<F>(pairs[k].h);
       }
       skip(k);
       continue;
@@ -558,7 +557,6 @@ inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes]
   const Real gammat = historyDamping * lanes::sqrt(root);
   const lanes::Vec vt = vRel - lanes::dot(vRel, nrm) * nrm;
   lanes::Vec xi = lanes::gatherVec([&](int l) -> const Vec3& { return springs[l]->xi; });
-  const Real oldEnergy = lanes::gather([&](int l) { return springs[l]->energy; });
   xi = xi + lanes::splat(dt) * vt;
   xi = xi - lanes::dot(xi, nrm) * nrm;
   const lanes::Vec spring = (-kt) * xi; // -kt xi, as the scalar law's -kt * xi
@@ -572,13 +570,8 @@ inline void DemSystem::historyLanes(SpringState* const (&springs)[lanes::kLanes]
                          lanes::select(slides, slid.z, stuck.z)};
   xi = {lanes::select(slides, shrink * xi.x, xi.x), lanes::select(slides, shrink * xi.y, xi.y),
         lanes::select(slides, shrink * xi.z, xi.z)};
-  const Real energy = lanes::select(kt > 0.0, 0.5 * kt * lanes::dot(xi, xi), lanes::splat(0.0));
-  frictionPower = -lanes::dot(ft, vt) - (energy - oldEnergy) * invDt_;
-  for (int l = 0; l < count; ++l) {
-    SpringState& sp = *springs[l];
-    sp.xi = Vec3(xi.x[l], xi.y[l], xi.z[l]);
-    sp.energy = energy[l];
-  }
+  frictionPower = -lanes::dot(ft, vt); // the work against the relative motion (SpringState)
+  for (int l = 0; l < count; ++l) springs[l]->xi = Vec3(xi.x[l], xi.y[l], xi.z[l]);
   f = f + ft;
   nxf = lanes::cross(nrm, ft);
 }
@@ -891,7 +884,7 @@ template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) 
   bedForce_ = total.bed;
   totals_.containerWork += wallPower * dt;
   totals_.normalDissipation += total.normalPower * dt;
-  totals_.frictionDissipation += total.frictionPower * dt;
+  totals_.frictionWork += total.frictionPower * dt;
   contactEvaluations_ += total.evaluations;
   dampingCaps_ += total.caps;
 }
@@ -949,15 +942,7 @@ void DemSystem::analyticWallForces(Walls walls, double t, std::size_t begin, std
       todo &= todo - 1;
       ContactHistory& c = wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(wi)];
       if (((touching >> wi) & 1u) == 0) { // touched last step, released now
-        // A spring's release adds to the friction power: evaluate the contacts before it first, so that
-        // the sum keeps the contacts' order.
-        if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) {
-          if (g.count > 0) {
-            wallLanes<N, F>(g, t, sums);
-            g.count = 0;
-          }
-        }
-        release<F>(c, sums.frictionPower);
+        release<F>(c);
         continue;
       }
       g.i[g.count] = i;
@@ -1093,14 +1078,13 @@ template <NormalLaw N, FrictionModel F> void DemSystem::meshWallForces(double t,
     meshNext_.clear();
     std::size_t old = 0;
     for (const MeshContact& mc : meshContacts_) {
-      while (old < history.size() && history[old].key < mc.key)
-        release<F>(history[old++].h, sums.frictionPower);
+      while (old < history.size() && history[old].key < mc.key) release<F>(history[old++].h);
       ContactHistory h;
       if (old < history.size() && history[old].key == mc.key) h = history[old++].h;
       wallContact<N, F>(i, h, mc.normal, mc.overlap, vWall, t, mc.triangle, sums);
       meshNext_.push_back({mc.key, h});
     }
-    while (old < history.size()) release<F>(history[old++].h, sums.frictionPower);
+    while (old < history.size()) release<F>(history[old++].h);
     history.assign(meshNext_.begin(), meshNext_.end());
   }
 }
@@ -1110,12 +1094,20 @@ EnergyState DemSystem::energyState() const {
   const ParticleSet& p = particles_;
   s.kinetic = p.kineticEnergy();
   for (std::size_t i = 0; i < p.size(); ++i) s.gravity -= p.mass[i] * settings_.gravity.dot(p.x[i]);
+  // A spring's energy 1/2 k_t |xi|^2 with k_t = ktCoeff sqrt(d), as the laws have it (tangentialForce);
+  // springs stay zero without a spring law.
+  const bool springs =
+      settings_.friction == FrictionModel::Sticking || settings_.friction == FrictionModel::History;
+  auto spring = [&](const ContactHistory& h, double ktCoeff, double overlap) {
+    if (!springs || !(overlap > 0.0)) return 0.0;
+    return 0.5 * ktCoeff * std::sqrt(overlap) * h.spring.xi.squaredNorm();
+  };
   for (const PairContact& c : pairs_) {
     const std::size_t i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
     const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
-    s.stored +=
-        normalStoredEnergy(settings_.normalLaw, pairKinds_[static_cast<std::size_t>(c.kind)].law.k, overlap);
-    s.stored += c.h.spring.energy;
+    const PairConstants& pc = pairKinds_[static_cast<std::size_t>(c.kind)];
+    s.stored += normalStoredEnergy(settings_.normalLaw, pc.law.k, overlap);
+    s.spring += spring(c.h, pc.ktCoeff, overlap);
   }
   const Vec3 c0 = wallOrigin_; // where the last evaluation had the walls (the path's, not the sine's)
   auto elastic = [&](std::size_t i, double overlap) {
@@ -1141,18 +1133,25 @@ EnergyState DemSystem::energyState() const {
     case ContainerWalls::Kind::Mesh: {
       std::vector<int> near;
       meshQuery_->query(pos, r, near);
-      for (const MeshContact& c : sphereMeshContacts(walls_.triangles(), walls_.topology(), pos, r, near))
+      // Contacts and histories are both in key order (meshWallForces).
+      const std::vector<MeshHistory>& history = meshHistory_[i];
+      std::size_t old = 0;
+      for (const MeshContact& c : sphereMeshContacts(walls_.triangles(), walls_.topology(), pos, r, near)) {
         s.stored += elastic(i, c.overlap);
-      for (const MeshHistory& h : meshHistory_[i]) s.stored += h.h.spring.energy;
+        while (old < history.size() && history[old].key < c.key) ++old;
+        if (old < history.size() && history[old].key == c.key)
+          s.spring += spring(history[old].h, wallKt_[i], c.overlap);
+      }
       continue;
     }
     }
     for (int w = 0; w < count; ++w) {
       s.stored += elastic(i, overlaps[w]);
-      s.stored +=
-          wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(w)].spring.energy;
+      s.spring += spring(wallContacts_[i * ContainerWalls::kMaxAnalyticWalls + static_cast<std::size_t>(w)],
+                         wallKt_[i], overlaps[w]);
     }
   }
+  s.stored += s.spring;
   return s;
 }
 

@@ -183,7 +183,7 @@ private:
                                           const Vec3& vWall, double t, int wall, WallSums& sums);
   template <FrictionModel F>
   void updateApproach(ContactHistory& h, double overlapRate, const PairProperties& pp) const;
-  template <FrictionModel F> void release(ContactHistory& h, double& frictionPower) const;
+  template <FrictionModel F> void release(ContactHistory& h) const;
   // Forced inline: called from both contact loops, GCC otherwise keeps it out of line and passes n, v_rel and
   // the result through memory for every contact.
   template <FrictionModel F>
@@ -203,7 +203,6 @@ private:
   ContainerWalls walls_;
   SineMotion motion_;
   DemSettings settings_;
-  double invDt_; // 1 / dt, computed once: a division per group of contacts otherwise
   bool rotation_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<Broadphase> broadphase_;

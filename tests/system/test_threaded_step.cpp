@@ -114,7 +114,7 @@ void expectIdentical(const Outcome& a, const Outcome& b) {
   EXPECT_TRUE(sameBits(a.bed, b.bed));
   EXPECT_TRUE(sameBits(a.totals.containerWork, b.totals.containerWork));
   EXPECT_TRUE(sameBits(a.totals.normalDissipation, b.totals.normalDissipation));
-  EXPECT_TRUE(sameBits(a.totals.frictionDissipation, b.totals.frictionDissipation));
+  EXPECT_TRUE(sameBits(a.totals.frictionWork, b.totals.frictionWork));
   EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
