@@ -139,6 +139,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
                            .try_emplace({particles_.material[i], particles_.radius[i], particles_.mass[i]},
                                         static_cast<int>(kinds.size()))
                            .first->second;
+    uniformSpheres_ = kinds.size() <= 1;
   }
   compartment_.assign(n, 0);
   const Vec3 c0 = motion_.position(time_);
@@ -622,14 +623,13 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     g.dist2[l] = g.dist2[0];
   }
   lanes::Vec d, vRel, spin, spinSum;
-  Real dist2, rSum;
+  Real dist2;
   for (int l = 0; l < kLanes; ++l) {
     const std::size_t i = static_cast<std::size_t>(g.i[l]), j = static_cast<std::size_t>(g.j[l]);
     d.x[l] = g.d[l].x();
     d.y[l] = g.d[l].y();
     d.z[l] = g.d[l].z();
     dist2[l] = g.dist2[l];
-    rSum[l] = kinds[g.kind[l]].rSum;
     const Vec3 dv = v[i] - v[j];
     vRel.x[l] = dv.x();
     vRel.y[l] = dv.y();
@@ -647,6 +647,12 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
       }
     }
   }
+  // A pair constant in lanes: one value for a bed of one kind of sphere (its only pair kind), else per lane.
+  auto perKind = [&](auto get) {
+    return uniformSpheres_ ? lanes::splat(get(kinds[g.kind[0]]))
+                           : lanes::gather([&](int l) { return get(kinds[g.kind[l]]); });
+  };
+  const Real rSum = perKind([](const PairConstants& k) { return k.rSum; });
   const Real dist = lanes::sqrt(dist2);
   const lanes::Vec nrm = (1.0 / dist) * d;
   const Real overlap = rSum - dist;
@@ -670,10 +676,9 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   }
   // The laws' inputs, built in registers (lanes::gather).
   auto contact = [&](int l) -> const PairContact& { return pairs[g.k[l]]; };
-  auto kind = [&](int l) -> const PairConstants& { return kinds[g.kind[l]]; };
   LaneLaw law; // not value-initialised: each law fills the fields it reads (zeroing them all cost a memset)
-  law.k = lanes::gather([&](int l) { return kind(l).law.k; });
-  law.damping = lanes::gather([&](int l) { return kind(l).law.damping; });
+  law.k = perKind([](const PairConstants& k) { return k.law.k; });
+  law.damping = perKind([](const PairConstants& k) { return k.law.damping; });
   if constexpr (N == NormalLaw::Gonthier) {
     law.gonthierDamping = lanes::gather([&](int l) { return contact(l).h.damping; });
     law.maxDamping = lanes::gather([&](int l) { return contact(l).maxDamping; });
@@ -681,8 +686,8 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
   if constexpr (F == FrictionModel::Sliding)
     law.frictionCap = lanes::gather([&](int l) { return contact(l).frictionCap; });
   if constexpr (F == FrictionModel::History) {
-    law.ktCoeff = lanes::gather([&](int l) { return kind(l).ktCoeff; });
-    law.historyDamping = lanes::gather([&](int l) { return kind(l).law.tangentialDamping; });
+    law.ktCoeff = perKind([](const PairConstants& k) { return k.ktCoeff; });
+    law.historyDamping = perKind([](const PairConstants& k) { return k.law.tangentialDamping; });
     for (int l = 0; l < kLanes; ++l) law.springs[l] = &pairs[g.k[l]].h.spring;
   }
   const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);
@@ -999,7 +1004,11 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
   // The contacts' geometry and velocities, built in registers (lanes::gather).
   const lanes::Vec nrm = lanes::gatherVec([&](int l) -> const Vec3& { return g.n[l]; });
   const Real overlap = lanes::gather([&](int l) { return g.overlap[l]; });
-  const Real radius = lanes::gather([&](int l) { return p.radius[g.i[l]]; });
+  // A sphere's constant in lanes: one value for a bed of one kind of sphere, else per lane.
+  auto perSphere = [&](auto get) {
+    return uniformSpheres_ ? lanes::splat(get(g.i[0])) : lanes::gather([&](int l) { return get(g.i[l]); });
+  };
+  const Real radius = perSphere([&](std::size_t i) { return p.radius[i]; });
   const lanes::Vec vWall = {lanes::splat(wallVelocity_.x()), lanes::splat(wallVelocity_.y()),
                             lanes::splat(wallVelocity_.z())};
   lanes::Vec vRel = lanes::gatherVec([&](int l) -> const Vec3& { return p.v[g.i[l]]; }) - vWall;
@@ -1020,8 +1029,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
   }
   // The laws' inputs, built in registers (lanes::gather).
   LaneLaw law; // not value-initialised: each law fills the fields it reads (zeroing them all cost a memset)
-  law.k = lanes::gather([&](int l) { return wallLaw_[g.i[l]].k; });
-  law.damping = lanes::gather([&](int l) { return wallLaw_[g.i[l]].damping; });
+  law.k = perSphere([&](std::size_t i) { return wallLaw_[i].k; });
+  law.damping = perSphere([&](std::size_t i) { return wallLaw_[i].damping; });
   if constexpr (N == NormalLaw::Gonthier) {
     law.gonthierDamping = lanes::gather([&](int l) { return g.c[l]->damping; });
     law.maxDamping = lanes::gather([&](int l) { return wallMaxDamping_[g.i[l]]; });
@@ -1029,8 +1038,8 @@ template <NormalLaw N, FrictionModel F> void DemSystem::wallLanes(WallGroup& g, 
   if constexpr (F == FrictionModel::Sliding)
     law.frictionCap = lanes::gather([&](int l) { return wallFrictionCap_[g.i[l]]; });
   if constexpr (F == FrictionModel::History) {
-    law.ktCoeff = lanes::gather([&](int l) { return wallKt_[g.i[l]]; });
-    law.historyDamping = lanes::gather([&](int l) { return wallLaw_[g.i[l]].tangentialDamping; });
+    law.ktCoeff = perSphere([&](std::size_t i) { return wallKt_[i]; });
+    law.historyDamping = perSphere([&](std::size_t i) { return wallLaw_[i].tangentialDamping; });
     for (int l = 0; l < kLanes; ++l) law.springs[l] = &g.c[l]->spring;
   }
   const LaneForces lf = laneForces<N, F>(law, count, vRel, nrm, overlap, overlapRate);

@@ -207,8 +207,11 @@ private:
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<Broadphase> broadphase_;
   std::vector<PairContact> pairs_;
-  std::vector<int> sphereKind_;          // per particle: its (material, radius, mass), numbered from 0
-  std::vector<PairConstants> pairKinds_; // one per ordered pair of sphere kinds met so far
+  std::vector<int> sphereKind_; // per particle: its (material, radius, mass), numbered from 0
+  // One kind of sphere (the usual bed): every pair shares one PairConstants and every sphere the same wall
+  // constants, which the lanes then splat instead of gathering them per contact.
+  bool uniformSpheres_ = false;
+  std::vector<PairConstants> pairKinds_;              // one per ordered pair of sphere kinds met so far
   std::unordered_map<std::uint64_t, int> pairKindOf_; // (kind of i) * 2^32 + (kind of j) -> pairKinds_ index
   int pairKind(int i, int j);                         // at list rebuilds only
   // The part of each candidate pair the distance test reads, kept compact: most candidates are not touching.

@@ -1,7 +1,7 @@
-// The analytic walls of a one-box container pass over four spheres at a time when none of them touches a
-// wall. Spheres set against each of the six walls with overlaps from 1e-6 r down to exactly zero and just
-// apart, mixed with spheres in the middle, must give exactly the wall contacts that BoxWalls::overlaps
-// counts one sphere at a time: a wrong skip loses a contact, a wrong test adds one.
+// The analytic walls of a one-box container pass over a block of spheres (lanes::kLanes, 4 or 8) at a time
+// when none of them touches a wall. Spheres set against each of the six walls with overlaps from 1e-6 r down
+// to exactly zero and just apart, mixed with spheres in the middle, must give exactly the wall contacts that
+// BoxWalls::overlaps counts one sphere at a time: a wrong skip loses a contact, a wrong test adds one.
 #include "tests/system/SceneHelpers.h"
 
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ ParticleSet mixedBed(std::vector<Vec3>& positions) {
   for (double x : {-0.02, 0.0, 0.02})
     for (double y : {-0.02, 0.0, 0.02})
       for (double z : {-0.02, 0.0, 0.02}) sites.emplace_back(x, y, z);
-  // 57 sites in a fixed scrambled order (17 is prime to 57), so that wall spheres share blocks of four
+  // 57 sites in a fixed scrambled order (17 is prime to 57), so that wall spheres share blocks
   // with middle ones and the last block is partial.
   ParticleSet p;
   for (std::size_t k = 0; k < sites.size(); ++k) {
