@@ -622,30 +622,21 @@ void DemSystem::pairLanes(LaneGroup& g, double t, WallSums& sums, Emit& emit) {
     g.d[l] = g.d[0];
     g.dist2[l] = g.dist2[0];
   }
-  lanes::Vec d, vRel, spin, spinSum;
-  Real dist2;
-  for (int l = 0; l < kLanes; ++l) {
-    const std::size_t i = static_cast<std::size_t>(g.i[l]), j = static_cast<std::size_t>(g.j[l]);
-    d.x[l] = g.d[l].x();
-    d.y[l] = g.d[l].y();
-    d.z[l] = g.d[l].z();
-    dist2[l] = g.dist2[l];
-    const Vec3 dv = v[i] - v[j];
-    vRel.x[l] = dv.x();
-    vRel.y[l] = dv.y();
-    vRel.z[l] = dv.z();
-    if constexpr (F != FrictionModel::None) {
-      const Vec3 s = radius[i] * w[i] + radius[j] * w[j];
-      spin.x[l] = s.x();
-      spin.y[l] = s.y();
-      spin.z[l] = s.z();
-      if constexpr (shortLever<N>) {
-        const Vec3 ws = w[i] + w[j];
-        spinSum.x[l] = ws.x();
-        spinSum.y[l] = ws.y();
-        spinSum.z[l] = ws.z();
-      }
-    }
+  // The geometry and velocities in registers (lanes::gather): filled lane by lane in memory, the vectors
+  // were read back whole before the lane stores had retired, and that stall was a tenth of this function.
+  auto atI = [&](const Vec3* a) { return lanes::gatherVec([&](int l) -> const Vec3& { return a[g.i[l]]; }); };
+  auto atJ = [&](const Vec3* a) { return lanes::gatherVec([&](int l) -> const Vec3& { return a[g.j[l]]; }); };
+  const lanes::Vec d = lanes::gatherVec([&](int l) -> const Vec3& { return g.d[l]; });
+  const Real dist2 = lanes::gather([&](int l) { return g.dist2[l]; });
+  lanes::Vec vRel = atI(v) - atJ(v);
+  lanes::Vec spin, spinSum;
+  if constexpr (F != FrictionModel::None) {
+    const lanes::Vec wi = atI(w), wj = atJ(w);
+    const Real ri =
+        uniformSpheres_ ? lanes::splat(radius[g.i[0]]) : lanes::gather([&](int l) { return radius[g.i[l]]; });
+    const Real rj = uniformSpheres_ ? ri : lanes::gather([&](int l) { return radius[g.j[l]]; });
+    spin = ri * wi + rj * wj;
+    if constexpr (shortLever<N>) spinSum = wi + wj;
   }
   // A pair constant in lanes: one value for a bed of one kind of sphere (its only pair kind), else per lane.
   auto perKind = [&](auto get) {
