@@ -142,6 +142,9 @@ def main():
     ap.add_argument("--periods", type=int, default=None, help="override simulation.periods (quick checks)")
     ap.add_argument("--set", action="append", default=[], help="extra scenario override KEY=VALUE")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "liggghts-side-by-side"))
+    ap.add_argument("--timing-repeats", type=int, default=1,
+                    help="time each bed and point this many times, the two codes alternating; the table then "
+                    "gives medians (a shared machine's load swings single runs by 10-50 %%)")
     ap.add_argument("--no-trajectory", action="store_true",
                     help="skip the step-by-step force comparison over the first 2 periods (first point, seed 1)")
     args = ap.parse_args()
@@ -182,17 +185,22 @@ def main():
             with open(os.path.join(deck, "in.liggghts")) as fh:
                 dt = float(re.search(r"^timestep (\S+)$", fh.read(), re.M).group(1))
 
-            # pdamp from the same state, one thread.
-            text, pcpu = run([pdamp, "run", scenario, "--json", "--threads", "1", "--out",
-                           os.path.join(deck, "pdamp.h5"), "--set", "initial_state.file=" + state]
-                          + seed_set + point_overrides(f, gamma), log=os.path.join(deck, "pdamp.log"))
-            p = json_line(text)
-            if abs(p["dt_s"] - dt) > 1e-9 * dt:  # the JSON has 10 digits
-                sys.exit("side_by_side: pdamp ran dt = %g s, the deck has %g s" % (p["dt_s"], dt))
-            # LIGGGHTS without the per-step file (timing), then with it (eta*, m_eff).
-            _, lcpu = run([lig, "-in", "in.liggghts", "-var", "record", "0", "-log", "timing.log"], cwd=deck)
-            with open(os.path.join(deck, "timing.log")) as fh:
-                lt, lsteps = liggghts_loop_time(fh.read())
+            # pdamp from the same state, one thread, and LIGGGHTS without the per-step file (timing), back to
+            # back, --timing-repeats times; then LIGGGHTS with the file (eta*, m_eff).
+            rounds = []
+            for _ in range(max(1, args.timing_repeats)):
+                text, pcpu = run([pdamp, "run", scenario, "--json", "--threads", "1", "--out",
+                               os.path.join(deck, "pdamp.h5"), "--set", "initial_state.file=" + state]
+                              + seed_set + point_overrides(f, gamma), log=os.path.join(deck, "pdamp.log"))
+                p = json_line(text)
+                if abs(p["dt_s"] - dt) > 1e-9 * dt:  # the JSON has 10 digits
+                    sys.exit("side_by_side: pdamp ran dt = %g s, the deck has %g s" % (p["dt_s"], dt))
+                _, lcpu = run([lig, "-in", "in.liggghts", "-var", "record", "0", "-log", "timing.log"], cwd=deck)
+                with open(os.path.join(deck, "timing.log")) as fh:
+                    lt, lsteps = liggghts_loop_time(fh.read())
+                rounds.append((p["wall_s"], p["step_s"], pcpu, lt, lcpu))
+            med = lambda k: statistics.median(r[k] for r in rounds)
+            ratio = lambda a, b: statistics.median(r[a] / r[b] for r in rounds)
             run([lig, "-in", "in.liggghts", "-log", "record.log"], cwd=deck)
             series = force_csv(deck, dt)
             text, _ = run([pdamp, "metrics", scenario, series, "--json"] + seed_set + point_overrides(f, gamma))
@@ -201,16 +209,18 @@ def main():
                 "frequency_hz": f, "gamma": gamma, "seed": seed, "dt_s": dt, "steps": p["steps"],
                 "pdamp_eta_star": p["eta_star"], "liggghts_eta_star": m["eta_star"],
                 "pdamp_m_eff_ratio": p["m_eff_ratio"], "liggghts_m_eff_ratio": m["m_eff_ratio"],
-                "pdamp_us_per_step": 1e6 * p["wall_s"] / p["steps"],
-                "pdamp_loop_us_per_step": 1e6 * p["step_s"] / p["steps"],
-                "liggghts_us_per_step": 1e6 * lt / lsteps,
-                "pdamp_cpu_us_per_step": 1e6 * pcpu / p["steps"],
-                "liggghts_cpu_us_per_step": 1e6 * lcpu / lsteps,
+                "pdamp_us_per_step": 1e6 * med(0) / p["steps"],
+                "pdamp_loop_us_per_step": 1e6 * med(1) / p["steps"],
+                "liggghts_us_per_step": 1e6 * med(3) / lsteps,
+                "pdamp_cpu_us_per_step": 1e6 * med(2) / p["steps"],
+                "liggghts_cpu_us_per_step": 1e6 * med(4) / lsteps,
                 "pdamp_motion_mode": p["motion_mode"],
+                "timing_rounds": len(rounds),
             }
-            row["wall_ratio"] = row["liggghts_us_per_step"] / row["pdamp_us_per_step"]
-            row["loop_ratio"] = row["liggghts_us_per_step"] / row["pdamp_loop_us_per_step"]
-            row["cpu_ratio"] = row["liggghts_cpu_us_per_step"] / row["pdamp_cpu_us_per_step"]
+            # Each round's ratio (its two runs back to back), then their median.
+            row["wall_ratio"] = ratio(3, 0) * p["steps"] / lsteps
+            row["loop_ratio"] = ratio(3, 1) * p["steps"] / lsteps
+            row["cpu_ratio"] = ratio(4, 2) * p["steps"] / lsteps
             rows.append(row)
             print("f = %g Hz, Gamma = %g, seed %d: eta* pdamp %.4f LIGGGHTS %.4f; m_eff/m_bed %.4f / %.4f; "
                   "us per step %.2f / %.2f (x%.1f; CPU x%.1f; pdamp's loop alone %.2f, x%.1f)" % (
@@ -260,7 +270,9 @@ def main():
             "analysis; LIGGGHTS: its 'Loop time', run without the per-step force file; pdamp's loop alone: its step loop, "
             "like LIGGGHTS's Loop time without set-up and analysis); ratio: median of the "
             "per-bed ratios, each measured back to back; CPU: the same with the processes' CPU time (user + system, "
-            "whole process), which a shared machine inflates less than the wall time.\n" % args.seeds)
+            "whole process), which a shared machine inflates less than the wall time; timing rounds per bed: %d "
+            "(each bed's times are the medians of its rounds, the two codes alternating, and its ratio the median "
+            "of the rounds' ratios).\n" % (args.seeds, max(1, args.timing_repeats)))
     if trajectory:
         f, gamma = points[0]
         note += ("\nSame start, every step (f = %g Hz, Gamma = %g, seed 1): rms of the force difference over the rms "
