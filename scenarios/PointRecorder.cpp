@@ -29,8 +29,7 @@ void PointRecorder::begin(const DemSystem& sys, long stepsPerPeriod, long steps)
   work0_ = t.containerWork;
   normal0_ = t.normalDissipation;
   friction0_ = t.frictionWork;
-  const FrictionModel f = sys.settings().friction;
-  springs_ = f == FrictionModel::Sticking || f == FrictionModel::History;
+  springs_ = hasSpring(sys.settings().friction);
   spring0_ = springs_ ? sys.energyState().spring : 0.0;
   if (spec_.series) {
     const std::size_t n = static_cast<std::size_t>(steps / spec_.seriesStride) + 1;

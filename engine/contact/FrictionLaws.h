@@ -34,7 +34,7 @@ inline Vec3 slidingFriction(const Vec3& vt, double fn, double mu, double tau, do
 // k_t = 8 G* sqrt(R* d) (Mindlin), damping c_t = 2 zeta sqrt(m_t k_t).
 // The power a spring law adds is the work against the relative motion, -F_t . v_t; what the spring holds,
 // 1/2 k_t |xi|^2, is stored energy (DemSystem::energyState), and the ledger takes its change over a window
-// from the friction work (EnergyLedger.h). Tracking it step by step instead cost 3 % of a step.
+// from the friction work (EnergyLedger.h). Tracking it step by step instead cost 5 % of a step.
 struct SpringState {
   Vec3 xi = Vec3::Zero();
 };

@@ -372,7 +372,7 @@ void DemSystem::updateApproach(ContactHistory& h, double overlapRate, const Pair
 // dissipated (EnergyLedger.h).
 template <FrictionModel F> void DemSystem::release(ContactHistory& h) const {
   h.touching = false;
-  if constexpr (F == FrictionModel::Sticking || F == FrictionModel::History) h.spring = SpringState{};
+  if constexpr (hasSpring(F)) h.spring = SpringState{};
 }
 
 // Friction of one contact (sliding or sticking law), the force on body i; adds the dissipated power.
@@ -1096,8 +1096,7 @@ EnergyState DemSystem::energyState() const {
   for (std::size_t i = 0; i < p.size(); ++i) s.gravity -= p.mass[i] * settings_.gravity.dot(p.x[i]);
   // A spring's energy 1/2 k_t |xi|^2 with k_t = ktCoeff sqrt(d), as the laws have it (tangentialForce);
   // springs stay zero without a spring law.
-  const bool springs =
-      settings_.friction == FrictionModel::Sticking || settings_.friction == FrictionModel::History;
+  const bool springs = hasSpring(settings_.friction);
   auto spring = [&](const ContactHistory& h, double ktCoeff, double overlap) {
     if (!springs || !(overlap > 0.0)) return 0.0;
     return 0.5 * ktCoeff * std::sqrt(overlap) * h.spring.xi.squaredNorm();

@@ -31,6 +31,10 @@ class WorkerPool;
 
 // History: LIGGGHTS' tangential history model (HistoryFriction.h), only with NormalLaw::LiggghtsHertz.
 enum class FrictionModel { None, Sliding, Sticking, History };
+// The laws with a tangential spring (SpringState), whose energy is stored, not dissipated (EnergyLedger.h).
+constexpr bool hasSpring(FrictionModel f) {
+  return f == FrictionModel::Sticking || f == FrictionModel::History;
+}
 
 // Below this many particles a step is too short to share: waking the threads costs more than they save
 // (bench/bench_scaling).
