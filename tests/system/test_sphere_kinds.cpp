@@ -105,19 +105,22 @@ TEST(SphereKinds, ALaneGroupOfTwoKindsGivesEachContactItsOwnConstants) {
     p.add(r, 7800.0, 0, Vec3(-(r + 0.5 * kGap), y, 0), Vec3(kSpeed, 0, 0));
     p.add(r, 7800.0, 0, Vec3(r + 0.5 * kGap, y, 0), Vec3(-kSpeed, 0, 0));
   }
-  for (double r : {kBig, kSmall}) // onto the floor z = -0.1, touching after the same time
-    p.add(r, 7800.0, 0, Vec3(r == kBig ? -0.05 : 0.05, 0, -0.1 + r + kGap / 2.0), Vec3(0, 0, -2.0 * kSpeed));
+  for (double r : {kBig, kSmall}) // onto the floor z = -0.1 at 2 kSpeed, touching after the same time
+    p.add(r, 7800.0, 0, Vec3(r == kBig ? -0.05 : 0.05, 0, -0.1 + r + kGap), Vec3(0, 0, -2.0 * kSpeed));
   DemSettings s;
   s.normalLaw = NormalLaw::Linear;
   s.linearReferenceSpeed = 1.0;
   s.friction = FrictionModel::None;
   s.gravity = Vec3::Zero();
-  s.dt = 1e-8;
+  s.dt = 1e-9;
   DemSystem sys(std::move(p), test::steelOnAluminium(0.8), BoxWalls{Vec3::Constant(0.1)}, SineMotion(), s);
-  sys.run(30000); // 3e-4 s: 1e-4 s to touch, then each contact (at most 3e-5 s) is over
+  sys.run(300000); // 3e-4 s: 1e-4 s to touch, then each contact (at most 3e-5 s) is over
   const ParticleSet& q = sys.particles();
   const double e = 0.8;
-  // Gear5 at 1000 steps per contact or more: the rebound is e to better than 1e-4 (physics-reference 4.5).
+  // The dashpot's force jumps at first touch and at release, and Gear5 meets a jump with an error first order
+  // in dt: the rebounds were 1e-5 to 9e-5 off e at dt = 1e-8, 3e-6 to 9e-6 at this dt = 1e-9. 1e-4 leaves a
+  // margin of ten; a contact with the other kind's constants (zeta off by sqrt(4.6)) rebounds near 0.62,
+  // 1800 times the tolerance away.
   EXPECT_NEAR((q.v[1].x() - q.v[0].x()) / (2.0 * kSpeed), e, 1e-4) << "5 mm pair";
   EXPECT_NEAR((q.v[3].x() - q.v[2].x()) / (2.0 * kSpeed), e, 1e-4) << "3 mm pair";
   EXPECT_NEAR(q.v[4].z() / (2.0 * kSpeed), e, 1e-4) << "5 mm on the floor";
