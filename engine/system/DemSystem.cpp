@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -400,6 +401,7 @@ namespace {
 // the bed alone, never on the thread count.
 constexpr std::size_t kPairChunk = 4096;
 constexpr std::size_t kParticleChunk = 1024;
+constexpr int kBalanceEvaluations = 8; // force evaluations between moves of the threads' segment edges
 
 std::size_t chunkCount(std::size_t n, std::size_t chunk) {
   return (n + chunk - 1) / chunk;
@@ -765,6 +767,89 @@ void DemSystem::buildPairIndex() {
   std::vector<int> fill(secondBegin_.begin(), secondBegin_.end() - 1);
   for (std::size_t k = 0; k < m; ++k)
     secondPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(hot_[k].j)]++)] = static_cast<int>(k);
+
+  // The segments' edges keep their share of the pair list across rebuilds (the balance found so far); the
+  // first plan cuts the list evenly.
+  SegmentPlan& plan = plan_;
+  const std::size_t pairChunks = chunkCount(m, kPairChunk);
+  const std::size_t segments = static_cast<std::size_t>(pool_->threads());
+  const bool scale = plan.pairChunkBegin.size() == segments + 1 && plan.pairChunks > 0;
+  std::vector<std::size_t> edges(segments + 1);
+  for (std::size_t s = 0; s < segments; ++s)
+    edges[s] = scale ? (plan.pairChunkBegin[s] * pairChunks + plan.pairChunks / 2) / plan.pairChunks
+                     : s * pairChunks / segments;
+  edges[segments] = pairChunks;
+  plan.pairChunkBegin = std::move(edges);
+  plan.pairChunks = pairChunks;
+  plan.seconds.assign(segments, 0.0);
+  plan.sampled = 0;
+  plan.firstPartner.resize(n);
+  for (std::size_t q = 0; q < n; ++q)
+    plan.firstPartner[q] =
+        secondBegin_[q] < secondBegin_[q + 1]
+            ? hot_[static_cast<std::size_t>(secondPairs_[static_cast<std::size_t>(secondBegin_[q])])].i
+            : static_cast<int>(q);
+  assignSegments();
+}
+
+// Particle p belongs to the segment in which its own run (p, r) starts. It is summed in its segment, by the
+// pairs' direct adds in pair order, unless a pair of it lies in another segment: a pair (q, p) with q of an
+// earlier segment, or a run that crosses the segment's end. Those particles are deferred: all their pairs
+// go through the slots, added in pair order after every segment has run.
+void DemSystem::assignSegments() {
+  SegmentPlan& plan = plan_;
+  const std::size_t n = particles_.size(), m = hot_.size();
+  const std::size_t segments = plan.pairChunkBegin.size() - 1;
+  plan.particleBegin.resize(segments + 1);
+  for (std::size_t s = 0; s <= segments; ++s) {
+    const int pairStart = static_cast<int>(std::min(m, plan.pairChunkBegin[s] * kPairChunk));
+    plan.particleBegin[s] =
+        s == 0 ? 0
+        : s == segments
+            ? n
+            : static_cast<std::size_t>(std::lower_bound(firstBegin_.begin(),
+                                                        firstBegin_.begin() + static_cast<std::ptrdiff_t>(n),
+                                                        pairStart) -
+                                       firstBegin_.begin());
+  }
+  plan.deferred.assign(n, 0);
+  for (std::size_t s = 0; s < segments; ++s) {
+    const int pairEnd = static_cast<int>(std::min(m, plan.pairChunkBegin[s + 1] * kPairChunk));
+    for (std::size_t q = plan.particleBegin[s]; q < plan.particleBegin[s + 1]; ++q)
+      plan.deferred[q] = static_cast<std::size_t>(plan.firstPartner[q]) < plan.particleBegin[s] ||
+                         firstBegin_[q + 1] > pairEnd;
+  }
+  const std::size_t particleChunks = chunkCount(n, kParticleChunk);
+  plan.deferredBegin.assign(particleChunks + 1, 0);
+  plan.deferredList.clear();
+  for (std::size_t q = 0; q < n; ++q) {
+    if (plan.deferred[q]) plan.deferredList.push_back(static_cast<int>(q));
+    plan.deferredBegin[q / kParticleChunk + 1] = static_cast<int>(plan.deferredList.size());
+  }
+}
+
+// Every kBalanceEvaluations evaluations, moves each inner edge one pair chunk towards the segment that
+// finished first: the pairs' cost varies through the bed (the bottom of a deep bed touches more), and so
+// does the speed of a shared core. Where the edges lie changes no number.
+void DemSystem::balanceSegments() {
+  SegmentPlan& plan = plan_;
+  if (++plan.sampled < kBalanceEvaluations) return;
+  const std::size_t segments = plan.pairChunkBegin.size() - 1;
+  bool moved = false;
+  for (std::size_t s = 1; s < segments; ++s) {
+    const double before = plan.seconds[s - 1], after = plan.seconds[s];
+    std::size_t& edge = plan.pairChunkBegin[s];
+    if (before > 1.05 * after && edge > plan.pairChunkBegin[s - 1] + 1) {
+      --edge;
+      moved = true;
+    } else if (after > 1.05 * before && edge + 1 < plan.pairChunkBegin[s + 1]) {
+      ++edge;
+      moved = true;
+    }
+  }
+  plan.seconds.assign(segments, 0.0);
+  plan.sampled = 0;
+  if (moved) assignSegments();
 }
 
 template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t, WallSums& total) {
@@ -774,35 +859,62 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
   const std::size_t particleChunks = chunkCount(n, kParticleChunk);
   chunkSums_.assign(pairChunks + particleChunks, WallSums{});
   const double* __restrict radius = p.radius.data();
+  Vec3* __restrict force = p.force.data();
+  Vec3* __restrict torque = p.torque.data();
   PairForce* __restrict slots = slots_.data();
   double* __restrict slotHalf = slotHalfOverlap_.data(); // liggghts-hertz only
   unsigned char* __restrict touch = touching_.data();
+  const SegmentPlan& plan = plan_;
+  const unsigned char* __restrict deferred = plan.deferred.data();
+  double* __restrict seconds = plan_.seconds.data();
 
-  // Each pair's force into its own slot.
-  auto pairTask = [&](int c) {
-    const std::size_t begin = static_cast<std::size_t>(c) * kPairChunk;
-    const std::size_t end = std::min(pairCount, begin + kPairChunk);
-    auto emit = [&](std::size_t k, std::size_t, std::size_t, const Vec3& fi, const Vec3& nxf,
+  // Each segment: its particles start from their weight, then its pair chunks in order. A pair adds its
+  // force straight to those of its two particles that the segment sums (the serial loop's adds, in its
+  // order) and writes it to its slot if either is deferred.
+  auto segmentTask = [&](int s) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t seg = static_cast<std::size_t>(s);
+    initForces(plan.particleBegin[seg], plan.particleBegin[seg + 1]);
+    auto emit = [&](std::size_t k, std::size_t i, std::size_t j, const Vec3& fi, const Vec3& nxf,
                     double halfOverlap) {
-      touch[k] = 1;
-      slots[k].f = fi;
-      if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
-      if constexpr (F != FrictionModel::None && shortLever<N>) slotHalf[k] = halfOverlap;
+      const bool di = deferred[i], dj = deferred[j];
+      if (!di) force[i] += fi;
+      if (!dj) force[j] -= fi;
+      if constexpr (F != FrictionModel::None && shortLever<N>) {
+        if (!di) torque[i] -= (radius[i] - halfOverlap) * nxf;
+        if (!dj) torque[j] -= (radius[j] - halfOverlap) * nxf;
+      } else if constexpr (F != FrictionModel::None) {
+        if (!di) torque[i] -= radius[i] * nxf;
+        if (!dj) torque[j] -= radius[j] * nxf;
+      }
+      if (di || dj) {
+        touch[k] = 1;
+        slots[k].f = fi;
+        if constexpr (F != FrictionModel::None) slots[k].nxf = nxf;
+        if constexpr (F != FrictionModel::None && shortLever<N>) slotHalf[k] = halfOverlap;
+      }
     };
     auto skip = [&](std::size_t k) { touch[k] = 0; };
-    // Summed on the stack and stored once: neighbouring chunks' sums share cache lines, and the threads run
-    // neighbouring chunks at the same time (writing chunkSums_ per contact made the threaded loop slower
-    // than the serial one).
-    WallSums sums;
-    pairRange<N, F>(begin, end, t, sums, emit, skip);
-    chunkSums_[static_cast<std::size_t>(c)] = sums;
+    for (std::size_t c = plan.pairChunkBegin[seg]; c < plan.pairChunkBegin[seg + 1]; ++c) {
+      const std::size_t begin = c * kPairChunk, end = std::min(pairCount, begin + kPairChunk);
+      // Summed on the stack and stored once: neighbouring chunks' sums share cache lines (writing
+      // chunkSums_ per contact made the threaded loop slower than the serial one).
+      WallSums sums;
+      pairRange<N, F>(begin, end, t, sums, emit, skip);
+      chunkSums_[c] = sums;
+    }
+    seconds[seg] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  pool_->run(static_cast<int>(pairChunks), pairTask);
+  // A pair's failure ends its segment; the pool reports the lowest segment's, which is the first failing
+  // pair in pair order, as in the serial loop.
+  pool_->run(static_cast<int>(plan.pairChunkBegin.size() - 1), segmentTask);
 
-  // Each particle's sum in pair order, then its analytic walls (the serial loop's order).
+  // Then, in fixed chunks of particles, the deferred particles' slots in pair order, and every particle's
+  // analytic walls (the serial loop's order).
   const int* __restrict firstBegin = firstBegin_.data();
   const int* __restrict secondBegin = secondBegin_.data();
   const int* __restrict secondPairs = secondPairs_.data();
+  const int* __restrict deferredList = plan.deferredList.data();
   const bool mesh = walls_.isMesh();
   // The serial emit's lever arm, for bit-identical torques.
   auto lever = [&](std::size_t i, std::size_t k) {
@@ -812,12 +924,9 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       return radius[i];
   };
   auto particleTask = [&](int c) {
-    const std::size_t begin = static_cast<std::size_t>(c) * kParticleChunk;
-    const std::size_t end = std::min(n, begin + kParticleChunk);
-    initForces(begin, end);
-    Vec3* __restrict force = p.force.data();
-    Vec3* __restrict torque = p.torque.data();
-    for (std::size_t i = begin; i < end; ++i) {
+    const std::size_t chunk = static_cast<std::size_t>(c);
+    for (int d = plan.deferredBegin[chunk]; d < plan.deferredBegin[chunk + 1]; ++d) {
+      const std::size_t i = static_cast<std::size_t>(deferredList[d]);
       Vec3 f = force[i], tq = torque[i];
       for (int s = secondBegin[i]; s < secondBegin[i + 1]; ++s) {
         const std::size_t k = static_cast<std::size_t>(secondPairs[s]);
@@ -834,13 +943,15 @@ template <NormalLaw N, FrictionModel F> void DemSystem::parallelForces(double t,
       if constexpr (F != FrictionModel::None) torque[i] = tq;
     }
     if (!mesh) {
-      WallSums sums; // as in pairTask
-      analyticWalls<N, F>(t, begin, end, sums);
-      chunkSums_[pairChunks + static_cast<std::size_t>(c)] = sums;
+      const std::size_t begin = chunk * kParticleChunk;
+      WallSums sums; // as in segmentTask
+      analyticWalls<N, F>(t, begin, std::min(n, begin + kParticleChunk), sums);
+      chunkSums_[pairChunks + chunk] = sums;
     }
   };
   pool_->run(static_cast<int>(particleChunks), particleTask);
   for (const WallSums& s : chunkSums_) add(total, s);
+  balanceSegments();
 }
 
 template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) {

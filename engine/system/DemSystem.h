@@ -174,6 +174,8 @@ private:
   template <NormalLaw N, FrictionModel F> void parallelForces(double t, WallSums& total);
   void initForces(std::size_t begin, std::size_t end);
   void buildPairIndex();
+  void assignSegments();
+  void balanceSegments();
   template <NormalLaw N, FrictionModel F, class Walls>
   void analyticWallForces(Walls walls, double t, std::size_t begin, std::size_t end, WallSums& sums);
   template <NormalLaw N, FrictionModel F>
@@ -295,19 +297,38 @@ private:
   long contactEvaluations_ = 0;
   long dampingCaps_ = 0;
 
-  // The parallel step (pool_ set): pairs in fixed chunks compute their forces into slots_, then particles in
-  // fixed chunks add them up in pair order (the serial loop's order) and meet their walls. Chunk sums of
-  // the ledger are combined in chunk order by both loops, so every number is independent of the threads.
+  // The parallel step (pool_ set): pairs in fixed chunks, one segment of chunks per thread, add their forces
+  // to the particles of their segment and write those of the others' into slots_; the deferred particles
+  // then add up their slots in pair order (the serial loop's order), and particles in fixed chunks meet
+  // their walls. Chunk sums of the ledger are combined in chunk order by both loops, so every number is
+  // independent of the threads.
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PairForce> slots_;
   // liggghts-hertz, whose lever arms are r - delta/2: half of each slot's overlap, beside the slots so that
-  // the other laws' slots stay 48 bytes (at 10^5 spheres the per-particle sums stream them from memory).
+  // the other laws' slots stay 48 bytes.
   std::vector<double> slotHalfOverlap_;
-  std::vector<unsigned char> touching_; // per pair, this step: the sums read these bytes, not hot_
+  std::vector<unsigned char> touching_; // per pair, this step: the deferred sums read these, not hot_
   std::vector<int> firstBegin_;         // pairs (i, *) are [firstBegin_[i], firstBegin_[i + 1])
   std::vector<int> secondBegin_;    // pairs (*, j) are secondPairs_[secondBegin_[j] ... secondBegin_[j + 1])
   std::vector<int> secondPairs_;    // pair indices by second particle, in pair order
   std::vector<WallSums> chunkSums_; // one per pair chunk, then one per particle chunk
+  // The threaded pairs run in one contiguous segment of pair chunks per thread (assignSegments). A pair adds
+  // its force directly to the particles its segment owns, as the serial loop does, so that only the pairs
+  // of particles on a segment's edge go through slots_ (2 % of the particles in the 10^5 cube, 28 % in the
+  // flat box, whose layers hold 27 500 spheres): writing every touching pair's slot and reading the slots
+  // back per particle cost the threaded step more CPU time than the serial loop's direct adds.
+  struct SegmentPlan {
+    std::vector<std::size_t> pairChunkBegin; // segments + 1 entries
+    std::size_t pairChunks = 0;              // of the pair list the edges were set for
+    std::vector<std::size_t> particleBegin;  // segments + 1 entries: the particles each segment owns
+    std::vector<int> firstPartner;           // per particle p: the smallest q of its pairs (q, p), else p
+    std::vector<unsigned char> deferred;     // per particle: summed from the slots after the segments
+    std::vector<int> deferredList;           // the deferred particles in order, and per particle chunk
+    std::vector<int> deferredBegin;          // where its deferred ones start in deferredList
+    std::vector<double> seconds;             // per segment: its time over the evaluations since sampled = 0
+    int sampled = 0;
+  };
+  SegmentPlan plan_;
   std::vector<unsigned char> finiteChunks_; // checkFinite's threaded pass: 1 where a chunk is not finite
 };
 
