@@ -162,6 +162,7 @@ DemSystem::DemSystem(ParticleSet particles, PairTable table, ContainerWalls wall
     wallMt_[i] = 2.0 / 7.0 * particles_.mass[i]; // the damping caps: scaleDampingCaps, at the first rebuild
   }
 
+  prefetchPartners_ = n >= kPrefetchMinParticles;
   if (settings_.threads > 1 && static_cast<long>(n) >= settings_.parallelMinParticles) {
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
     integrator_->setPool(pool_.get());
@@ -461,6 +462,10 @@ template <NormalLaw N, FrictionModel F, class Emit, class Skip>
 void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums& sums, Emit& emit,
                           Skip& skip) {
   const Vec3* __restrict x = particles_.x.data();
+  const Vec3* v = particles_.v.data();
+  const Vec3* w = particles_.w.data();
+  const Vec3* force = particles_.force.data();
+  const Vec3* torque = particles_.torque.data();
   HotPair* __restrict hot = hot_.data();
   PairContact* __restrict pairs = pairs_.data();
   LaneGroup g;
@@ -477,6 +482,16 @@ void DemSystem::pairRange(std::size_t begin, std::size_t end, double t, WallSums
       continue;
     }
     hp.touching = true;
+    if (prefetchPartners_) {
+      // What the lanes will gather and scatter for this pair, asked for while the group fills: in a large
+      // bed sphere j lies a layer of spheres away from i in the arrays, beyond the caches.
+      const std::size_t j = static_cast<std::size_t>(hp.j);
+      __builtin_prefetch(&v[j]);
+      __builtin_prefetch(&w[j]);
+      __builtin_prefetch(&force[j], 1);
+      __builtin_prefetch(&torque[j], 1);
+      __builtin_prefetch(&pairs[k]);
+    }
     g.k[g.count] = k;
     g.i[g.count] = hp.i;
     g.j[g.count] = hp.j;

@@ -228,6 +228,11 @@ private:
     int kind;      // as pairs_[k].kind, in the padding: the lanes then need no load of pairs_[k] to start
   };
   std::vector<HotPair> hot_;
+  // The candidate loop prefetches a touching pair's second sphere and record (pairRange). In smaller beds
+  // they are in the cache already, and the prefetches cost about 1 % at 550 spheres; at 10^5 they save
+  // about a fifth of a one-thread step (bench_scaling).
+  static constexpr std::size_t kPrefetchMinParticles = 4000;
+  bool prefetchPartners_ = false;
   // Candidate pairs [begin, end) in order: a pair that stopped touching is released and passed to skip(k);
   // the touching ones are evaluated lanes::kLanes at a time (pairLanes) and passed in pair order to
   // emit(k, i, j, force on i, n x F_t, delta/2). The serial and the threaded loop call it on the same fixed
