@@ -229,8 +229,8 @@ private:
   };
   std::vector<HotPair> hot_;
   // The candidate loop prefetches a touching pair's second sphere and record (pairRange). In smaller beds
-  // they are in the cache already, and the prefetches cost about 1 % at 550 spheres; at 10^5 they save
-  // about a fifth of a one-thread step (bench_scaling).
+  // they are in the cache already, and the prefetches cost about 1 % at 550 spheres; at 10^5 a one-thread
+  // step took 24 % (cube) and 13 % (flat box) less time with them (bench_scaling).
   static constexpr std::size_t kPrefetchMinParticles = 4000;
   bool prefetchPartners_ = false;
   // Candidate pairs [begin, end) in order: a pair that stopped touching is released and passed to skip(k);
