@@ -788,14 +788,15 @@ void DemSystem::buildPairIndex() {
   SegmentPlan& plan = plan_;
   const std::size_t pairChunks = chunkCount(m, kPairChunk);
   const std::size_t segments = static_cast<std::size_t>(pool_->threads());
-  const bool scale = plan.pairChunkBegin.size() == segments + 1 && plan.pairChunks > 0;
+  // The last edge is the chunk count of the list the edges were set for.
+  const std::size_t oldChunks = plan.pairChunkBegin.empty() ? 0 : plan.pairChunkBegin.back();
+  const bool scale = plan.pairChunkBegin.size() == segments + 1 && oldChunks > 0;
   std::vector<std::size_t> edges(segments + 1);
   for (std::size_t s = 0; s < segments; ++s)
-    edges[s] = scale ? (plan.pairChunkBegin[s] * pairChunks + plan.pairChunks / 2) / plan.pairChunks
-                     : s * pairChunks / segments;
+    edges[s] =
+        scale ? (plan.pairChunkBegin[s] * pairChunks + oldChunks / 2) / oldChunks : s * pairChunks / segments;
   edges[segments] = pairChunks;
   plan.pairChunkBegin = std::move(edges);
-  plan.pairChunks = pairChunks;
   plan.seconds.assign(segments, 0.0);
   plan.sampled = 0;
   plan.firstPartner.resize(n);

@@ -323,8 +323,7 @@ private:
   // flat box, whose layers hold 27 500 spheres): writing every touching pair's slot and reading the slots
   // back per particle cost the threaded step more CPU time than the serial loop's direct adds.
   struct SegmentPlan {
-    std::vector<std::size_t> pairChunkBegin; // segments + 1 entries
-    std::size_t pairChunks = 0;              // of the pair list the edges were set for
+    std::vector<std::size_t> pairChunkBegin; // segments + 1 entries, the last one the pair chunk count
     std::vector<std::size_t> particleBegin;  // segments + 1 entries: the particles each segment owns
     std::vector<int> firstPartner;           // per particle p: the smallest q of its pairs (q, p), else p
     std::vector<unsigned char> deferred;     // per particle: summed from the slots after the segments
