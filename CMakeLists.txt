@@ -44,6 +44,7 @@ target_link_libraries(pdamp_bullet INTERFACE ${BULLET_LINK_LIBRARIES})
 target_include_directories(pdamp_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_compile_options(pdamp_bullet INTERFACE ${BULLET_CFLAGS_OTHER})
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(engine)
 add_subdirectory(containers)

@@ -8,4 +8,4 @@ add_library(pdamp_analysis STATIC ${PDAMP_ANALYSIS_SOURCES})
 target_include_directories(pdamp_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 # HDF5 is PUBLIC only so tests can check the file layout with the C API independently; no pdamp header
 # includes hdf5.h.
-target_link_libraries(pdamp_analysis PUBLIC pdamp_engine hdf5::hdf5 PRIVATE PkgConfig::FFTW3 pdamp_warnings)
+target_link_libraries(pdamp_analysis PUBLIC pdamp_core hdf5::hdf5 PRIVATE PkgConfig::FFTW3 pdamp_warnings)

@@ -1,6 +1,6 @@
 #include "analysis/ComplexPower.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <fftw3.h>
 

@@ -1,6 +1,6 @@
 #include "analysis/DamperMetrics.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <numbers>

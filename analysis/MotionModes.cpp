@@ -1,6 +1,6 @@
 #include "analysis/MotionModes.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <algorithm>
 #include <array>

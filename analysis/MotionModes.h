@@ -3,7 +3,7 @@
 // crossings, tells solid-like, local fluidization, global fluidization, bouncing bed and decoupled apart, or
 // reports a transition with its two nearest modes. Pure analysis: it never steps a simulation.
 // The criteria, their thresholds and the physical reason for each are in docs/motion-modes.md.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <map>
 #include <optional>

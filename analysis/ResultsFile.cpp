@@ -1,6 +1,6 @@
 #include "analysis/ResultsFile.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <hdf5.h>
 #include <unistd.h> // fsync

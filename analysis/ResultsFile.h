@@ -4,7 +4,7 @@
 // optional per-point time series and particle snapshots. The writer flushes after every point, so a killed
 // run leaves its finished points readable and the file marked incomplete (`complete = 0`).
 // HDF5 stays inside ResultsFile.cpp; nothing here needs its headers.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <array>
 #include <cstdint>

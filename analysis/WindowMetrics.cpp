@@ -1,7 +1,7 @@
 #include "analysis/WindowMetrics.h"
 
 #include "analysis/ComplexPower.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 namespace pdamp {
 

@@ -1,7 +1,7 @@
 #include "analysis/XdmfWriter.h"
 
 #include "analysis/ResultsFile.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <cstdio>

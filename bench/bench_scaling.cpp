@@ -10,7 +10,7 @@
 //         keeps the baseline's depth, layers and contacts per particle.
 // A 10^5 bed cannot be
 // poured and settled to rest in reasonable time, so every bed is placed on the ordered layers
-// (engine/system/LatticeFill, seed 1) and settles under gravity for a fixed, short time with the settling
+// (geometry/LatticeFill, seed 1) and settles under gravity for a fixed, short time with the settling
 // drag on (kSettleTime); it is shaken from there: a warm-up, then a fixed number of timed steps.
 //
 //   build/bench/bench_scaling [runs] [maxN] [threads] [minN] [cube|flat|both]
@@ -19,7 +19,7 @@
 // maxN (default 100000), minN (default 58): the range of beds. threads (default 2): the parallel count
 // compared with one thread at the sizes >= 550, each run interleaved with a single-thread one; 1 skips it.
 // The last argument picks the box (default both: the cube table, then the flat one).
-#include "engine/system/LatticeFill.h"
+#include "geometry/LatticeFill.h"
 #include "engine/system/Settler.h"
 #include "scenarios/ModelSetup.h"
 #include "scenarios/ScenarioLoader.h"

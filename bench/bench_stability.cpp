@@ -14,7 +14,7 @@
 // Each line says what happened; the last N that passed is the stability limit (docs/performance.md).
 //
 //   build/bench/bench_stability [impact|baseline|all]
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/particles/MaterialLibrary.h"
 #include "engine/system/BinaryImpact.h"
 #include "scenarios/BedPreparation.h"

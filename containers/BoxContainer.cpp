@@ -1,7 +1,7 @@
 // A cuboid of any edge lengths, optionally divided by horizontal inserts (plates across the container's z
 // axis) into equal compartments, each filled with its share of the particles.
 #include "containers/ContainerKinds.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/ProceduralMeshes.h"
 
 #include <cstdio>

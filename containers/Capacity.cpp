@@ -1,6 +1,6 @@
 #include "containers/Capacity.h"
 
-#include "engine/system/LatticeFill.h"
+#include "geometry/LatticeFill.h"
 
 namespace pdamp {
 

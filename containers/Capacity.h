@@ -1,6 +1,6 @@
 #pragma once
 // N_max: how many spheres of one radius the container holds, from the densest fill pdamp's fill method
-// reaches there (the ordered layers of engine/system/LatticeFill, kept where a sphere fits the cavity, summed
+// reaches there (the ordered layers of geometry/LatticeFill, kept where a sphere fits the cavity, summed
 // over compartments). Deterministic; a random pour is far looser. With it the relative clearance of paper
 // Eq. (21), kappa = 1 - N / N_max, and the clearance h = kappa L along the excitation.
 #include "containers/Container.h"

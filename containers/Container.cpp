@@ -1,7 +1,7 @@
 #include "containers/Container.h"
 
 #include "containers/ContainerKinds.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <memory>
 

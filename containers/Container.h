@@ -6,10 +6,10 @@
 //   - the surface as a triangle mesh (for `walls: mesh`, `pdamp mesh export` and ParaView);
 //   - the regions the bed is filled into, each with a movable lid where the shape has one;
 //   - its inner volume and inner length along a direction (for the relative clearance, paper Eq. 21).
+#include "containers/ContainerSpec.h"
 #include "engine/collision/ContainerWalls.h"
 #include "geometry/MeshTopology.h"
 #include "geometry/TriangleMesh.h"
-#include "scenarios/Scenario.h"
 
 #include <functional>
 #include <memory>

@@ -2,7 +2,7 @@
 // cap screwed out (+) or in (-) by cap_offset, so the cavity is H + cap_offset long. The frame's origin is on
 // the axis, mid-way between the caps at zero offset: the fixed cap stays at -H/2 whatever the offset.
 #include "containers/ContainerKinds.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/ProceduralMeshes.h"
 
 #include <cmath>

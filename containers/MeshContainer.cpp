@@ -1,7 +1,7 @@
 // A CAD cavity: any closed triangle mesh read with assimp (geometry/MeshImport), in the file's frame after
 // units and transform. No lid to press with: the bed is filled from sites inside the cavity and settled.
 #include "containers/ContainerKinds.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/MeshImport.h"
 
 #include <cstdio>

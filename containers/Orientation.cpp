@@ -1,6 +1,6 @@
 #include "containers/Orientation.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <numbers>

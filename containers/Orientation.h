@@ -3,7 +3,7 @@
 // coordinates. The container translates with the drive but never turns, so pdamp simulates a rotated
 // container in its own axes and rotates gravity and the drive direction into them (exact, and the walls stay
 // analytic).
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <string>
 #include <string_view>

@@ -2,7 +2,7 @@
 file(GLOB_RECURSE PDAMP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pdamp_engine STATIC ${PDAMP_ENGINE_SOURCES})
 target_include_directories(pdamp_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_engine PUBLIC Eigen3::Eigen pdamp_geometry PRIVATE pdamp_bullet pdamp_warnings)
+target_link_libraries(pdamp_engine PUBLIC pdamp_core pdamp_geometry PRIVATE pdamp_bullet pdamp_warnings)
 # GCC 12's own AVX-512 intrinsics header trips -Wuninitialized (its _mm512_undefined_pd idiom) inside Eigen's
 # eigen solver, which the FEA uses for element time steps; the warning is about the compiler's header.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

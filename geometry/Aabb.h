@@ -1,6 +1,6 @@
 #pragma once
 // Axis-aligned bounding box in double precision.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <limits>
 

@@ -7,4 +7,4 @@ target_include_directories(pdamp_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 # Debian's libassimp-dev ships assimp.pc. An imported target's include directories are system includes, so
 # assimp's headers raise no warnings in ours; no pdamp header includes an assimp header.
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
-target_link_libraries(pdamp_geometry PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ASSIMP pdamp_warnings)
+target_link_libraries(pdamp_geometry PUBLIC pdamp_core PRIVATE PkgConfig::ASSIMP pdamp_warnings)

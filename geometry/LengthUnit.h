@@ -1,7 +1,7 @@
 #pragma once
 // Length units a mesh file may be written in. pdamp is SI inside: a coordinate c in the file is c * metres()
 // metres. Units are a required key for imported meshes (architecture.md, "Mesh walls").
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <string>
 #include <string_view>

@@ -1,6 +1,6 @@
 #include "geometry/MeshExport.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <array>
 #include <bit>

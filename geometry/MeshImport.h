@@ -18,7 +18,7 @@
 //   7. cavity side (orientIntoCavity): a surface whose normals point out of the cavity, as a CAD export of
 //      the cavity as a solid has them, is flipped with a note; inserts nested inside are made to face out of
 //      themselves, into the cavity.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/LengthUnit.h"
 #include "geometry/TriangleMesh.h"
 

@@ -14,7 +14,7 @@
 //     a vertex whose edges are all flat or concave has none, for the same reasons.
 // Convex and concave are seen from the side the normals point to (the particles' side), so ownership is
 // meaningful only for a consistently oriented mesh.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/TriangleMesh.h"
 
 #include <array>

@@ -1,6 +1,6 @@
 #include "geometry/ProceduralMeshes.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/MeshTopology.h"
 
 #include <cmath>

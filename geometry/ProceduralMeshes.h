@@ -1,7 +1,7 @@
 #pragma once
 // Procedural container meshes, centred on the origin (the container frame of engine/collision/BoxWalls.h),
 // closed and welded, with every normal pointing into the cavity.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/TriangleMesh.h"
 
 namespace pdamp {

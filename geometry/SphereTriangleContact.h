@@ -18,7 +18,7 @@
 // deeper, then the lower triangle index is kept. A flat wall of any triangulation thus gives one contact with
 // the plane's overlap and normal; a concave box edge two and a corner three (one per wall); a convex edge or
 // vertex one.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/MeshTopology.h"
 #include "geometry/TriangleMesh.h"
 

@@ -1,6 +1,6 @@
 #include "geometry/TriangleMesh.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <string>
 #include <utility>

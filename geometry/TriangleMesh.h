@@ -5,7 +5,7 @@
 // pdamp's convention for container walls: every normal points INTO the cavity, towards the particles
 // (docs/meshes.md). The outer surface of a cavity therefore faces inwards, and the surface of a solid insert
 // inside the cavity (a layer plate) faces out of the insert. MeshImport turns files into this convention.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/Aabb.h"
 
 #include <array>

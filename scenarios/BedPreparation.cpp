@@ -2,9 +2,9 @@
 
 #include "containers/Capacity.h"
 #include "engine/contact/RestitutionModel.h"
-#include "engine/core/Errors.h"
-#include "engine/core/SplitMix.h"
-#include "engine/system/LatticeFill.h"
+#include "core/Errors.h"
+#include "core/SplitMix.h"
+#include "geometry/LatticeFill.h"
 #include "engine/system/Settler.h"
 #include "scenarios/StateFile.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // The initial bed of a scenario, computed once and reused for every excitation point: read from a
-// particle-state file, or placed in ordered layers (engine/system/LatticeFill) and settled under gravity.
+// particle-state file, or placed in ordered layers (geometry/LatticeFill) and settled under gravity.
 #include "engine/system/BedState.h"
 #include "scenarios/ModelSetup.h"
 

@@ -1,7 +1,7 @@
 #include "scenarios/ModelSetup.h"
 
+#include "core/Errors.h"
 #include "engine/contact/SpeedDependentRestitution.h"
-#include "engine/core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "scenarios/CorTableFile.h"
 
@@ -59,8 +59,8 @@ const RestitutionSpec& specFor(const Scenario& s, const std::string& a, const st
 }
 
 // Gonthier's d-bar means nothing to the other laws, which read only the constant e.
-std::string describeFor(NormalLawKind law, const RestitutionModel& model) {
-  if (law == NormalLawKind::Gonthier || !model.isConstant()) return model.describe();
+std::string describeFor(NormalLaw law, const RestitutionModel& model) {
+  if (law == NormalLaw::Gonthier || !model.isConstant()) return model.describe();
   char buf[64];
   std::snprintf(buf, sizeof buf, "constant e = %g", model.restitution(1.0));
   return buf;
@@ -93,34 +93,8 @@ PairTable buildTable(const Scenario& s, std::vector<Material>& mats, std::map<st
   return table;
 }
 
-FrictionModel frictionOf(FrictionKind k) {
-  switch (k) {
-  case FrictionKind::None:
-    return FrictionModel::None;
-  case FrictionKind::Sticking:
-    return FrictionModel::Sticking;
-  case FrictionKind::History:
-    return FrictionModel::History;
-  case FrictionKind::Sliding:
-    break;
-  }
-  return FrictionModel::Sliding;
-}
-
 double sphereMass(double r, double rho) {
   return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho;
-}
-
-NormalLaw lawOf(NormalLawKind k) {
-  switch (k) {
-  case NormalLawKind::LiggghtsHertz:
-    return NormalLaw::LiggghtsHertz;
-  case NormalLawKind::Linear:
-    return NormalLaw::Linear;
-  case NormalLawKind::Gonthier:
-    break;
-  }
-  return NormalLaw::Gonthier;
 }
 
 // The largest reference impact speed over the scenario's excitation points: the linear law is fixed once
@@ -148,16 +122,14 @@ ModelSetup makeModelSetup(const Scenario& s) {
   ModelSetup m{
       mats, index, std::move(table),  container, std::move(walls), s.container.orientation, DemSettings{},
       0.0,  0.0,   std::move(models), {}};
-  m.settings.friction = frictionOf(s.contact.friction.model);
+  m.settings.friction = s.contact.friction.model;
   m.settings.mu = s.contact.friction.mu;
   m.settings.tau = s.contact.friction.tau;
   // mu = 0 leaves every friction law without a force (their caps are mu |F_N|), so the torques vanish and
   // the spins stay zero: the run needs neither the friction nor the rotation.
   const bool frictionless = m.settings.mu == 0.0 && m.settings.friction != FrictionModel::None;
   if (frictionless) m.settings.friction = FrictionModel::None;
-  m.settings.integrator = s.simulation.integrator == IntegratorKind::VelocityVerlet
-                              ? IntegratorChoice::VelocityVerlet
-                              : IntegratorChoice::Gear5;
+  m.settings.integrator = s.simulation.integrator;
   m.settings.containerPath =
       s.simulation.liggghtsWiggle ? ContainerPath::VelocitySteps : ContainerPath::Exact;
   m.settings.gravity = m.toContainer(s.gravity);
@@ -170,7 +142,7 @@ ModelSetup makeModelSetup(const Scenario& s) {
     rMin = std::min(rMin, g.radius);
   }
   m.settings.skin = 0.1 * rMin;
-  m.settings.normalLaw = lawOf(s.contact.normal);
+  m.settings.normalLaw = s.contact.normal;
 
   char buf[320];
   switch (m.settings.normalLaw) {

@@ -1,6 +1,6 @@
 #include "scenarios/MpiDistributor.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 #include "scenarios/PointRecorder.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/system/DemSystem.h"
 
 #include <string>

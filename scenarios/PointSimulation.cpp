@@ -2,7 +2,7 @@
 
 #include "analysis/WindowMetrics.h"
 #include "containers/Capacity.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"

@@ -1,7 +1,11 @@
 #pragma once
 // A validated scenario: everything one `pdamp run` needs, in SI units, with nothing left to parse.
 // scenarios/ScenarioLoader fills it from YAML; docs/scenario-reference.md lists the keys.
-#include "engine/core/Vec3.h"
+#include "containers/ContainerSpec.h"
+#include "core/Vec3.h"
+#include "engine/contact/FrictionLaws.h"
+#include "engine/contact/NormalLaws.h"
+#include "engine/integrator/Integrator.h"
 #include "engine/particles/Material.h"
 
 #include <map>
@@ -11,64 +15,14 @@
 
 namespace pdamp {
 
-// The cylinder of `container: {shape: cylinder, cylinder: {...}}`: inner radius, nominal inner height, and
-// the cap offset that screws the cap out (+) or in (-): the cavity is height + cap_offset long.
-struct CylinderSpec {
-  double radius = 0.02;
-  double height = 0.05;
-  double capOffset = 0.0;
-  int axis = 0; // the container axis the cylinder lies along (0 = x)
-};
-
-// An imported cavity mesh (`container: {shape: mesh, mesh: {...}}`).
-struct MeshSpec {
-  std::string file;   // resolved by the loader
-  std::string units;  // m | mm | in (required)
-  double scale = 1.0; // extra factor on the coordinates
-  Vec3 rotationAxis = Vec3::UnitZ();
-  double rotationDeg = 0.0;
-  Vec3 translation = Vec3::Zero(); // [m], after the rotation
-  // Neighbouring triangles whose normals differ by less than this are one smooth wall (a tessellated curved
-  // wall must not give a contact per facet); larger angles are edges.
-  double flatAngleDeg = 2.0;
-};
-
-// Horizontal inserts: `count` plates of `thickness`, equally spaced across the container's z axis, dividing
-// it into count + 1 compartments of equal height.
-struct LayersSpec {
-  int count = 0;
-  double thickness = 0.0;
-};
-
-enum class WallMode { Auto, Analytic, Mesh };
-
-struct ContainerSpec {
-  std::string shape = "box";          // box | cylinder | mesh
-  Vec3 size = Vec3(0.04, 0.04, 0.04); // box: inner edge lengths along the container's x, y, z [m]
-  CylinderSpec cylinder;
-  MeshSpec mesh;
-  LayersSpec layers;
-  // Container axes -> lab: the container's x, y, z axes are the columns.
-  Mat3 orientation = Mat3::Identity();
-  std::string orientationLabel = "none"; // as given (preset name, axis-angle or Euler angles)
-  WallMode walls = WallMode::Auto;       // Auto: analytic for primitives, mesh for meshes
-  std::string material;                  // key into Scenario::materials
-  double mass = 0.0; // container mass [kg]; enters only P_max and the loss factor eta, never eta*
-};
-
 struct ParticleGroupSpec {
   int count = 0;
   double radius = 0.0; // m
   std::string material;
 };
 
-enum class NormalLawKind { Gonthier, LiggghtsHertz, Linear };
-// History: LIGGGHTS' tangential history model, the friction of (and only of) normal: liggghts-hertz.
-enum class FrictionKind { None, Sliding, Sticking, History };
-enum class IntegratorKind { Gear5, VelocityVerlet };
-
 struct FrictionSpec {
-  FrictionKind model = FrictionKind::Sliding;
+  FrictionModel model = FrictionModel::Sliding;
   double mu = 0.1;
   double tau = 1000.0; // tanh regularisation of paper Eq. (15) [s/m]
 };
@@ -82,7 +36,7 @@ struct RestitutionSpec {
 };
 
 struct ContactSpec {
-  NormalLawKind normal = NormalLawKind::Gonthier;
+  NormalLaw normal = NormalLaw::Gonthier;
   // Linear law: the impact speed at which its contact time equals Hertz's [m/s]; empty: the largest
   // reference impact speed of the scenario's excitation points (2V + fall over one diameter).
   std::optional<double> referenceSpeed;
@@ -117,7 +71,7 @@ struct SimulationSpec {
   int periods = 25;
   int discardPeriods = 5;
   int realisations = 1; // independently filled beds (seeds seed, seed + 1, ...) per excitation point
-  IntegratorKind integrator = IntegratorKind::Gear5;
+  IntegratorChoice integrator = IntegratorChoice::Gear5;
   // container_path: liggghts-wiggle moves the container as LIGGGHTS's `fix move/mesh wiggle` does, by its
   // velocity times dt per step, instead of exactly (ContainerPath::VelocitySteps): for side-by-side runs.
   bool liggghtsWiggle = false;

@@ -1,7 +1,7 @@
 #include "scenarios/ScenarioLoader.h"
 
 #include "containers/Orientation.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -619,13 +619,13 @@ private:
     std::string law = "gonthier";
     if (auto n = find(e, "normal")) {
       law = choice(*n, {"gonthier", "liggghts-hertz", "linear"});
-      c.normal = law == "liggghts-hertz" ? NormalLawKind::LiggghtsHertz
-                 : law == "linear"       ? NormalLawKind::Linear
-                                         : NormalLawKind::Gonthier;
+      c.normal = law == "liggghts-hertz" ? NormalLaw::LiggghtsHertz
+                 : law == "linear"       ? NormalLaw::Linear
+                                         : NormalLaw::Gonthier;
     }
-    const bool liggghts = c.normal == NormalLawKind::LiggghtsHertz;
+    const bool liggghts = c.normal == NormalLaw::LiggghtsHertz;
     if (auto v = find(e, "reference_speed_m_s")) {
-      if (c.normal != NormalLawKind::Linear)
+      if (c.normal != NormalLaw::Linear)
         failValue(*v, "only the linear normal law has a reference speed (contact.normal is " + law + ")");
       c.referenceSpeed = number(*v, "a speed > 0 [m/s]", [](double x) { return x > 0; });
     }
@@ -635,13 +635,13 @@ private:
       bool constant = c.restitution.kind == RestitutionSpec::Kind::Constant;
       for (const auto& [pair, spec] : c.pairRestitution)
         constant = constant && spec.kind == RestitutionSpec::Kind::Constant;
-      if (!constant && c.normal != NormalLawKind::Gonthier)
+      if (!constant && c.normal != NormalLaw::Gonthier)
         failValue(*r,
                   "the " + law +
                       " normal law takes a constant restitution (a number 0 < e < 1, per pair if needed); "
                       "an e(v) table or model needs contact.normal: gonthier");
     }
-    if (liggghts) c.friction.model = FrictionKind::History;
+    if (liggghts) c.friction.model = FrictionModel::History;
     if (auto f = find(e, "friction")) {
       requireMap(*f, {"model", "mu", "tau"});
       if (auto m = find(*f, "model")) {
@@ -654,10 +654,10 @@ private:
           failValue(*m,
                     "the history model is the tangential model of contact.normal liggghts-hertz (normal is " +
                         law + ")");
-        c.friction.model = model == "none"      ? FrictionKind::None
-                           : model == "sliding" ? FrictionKind::Sliding
-                           : model == "history" ? FrictionKind::History
-                                                : FrictionKind::Sticking;
+        c.friction.model = model == "none"      ? FrictionModel::None
+                           : model == "sliding" ? FrictionModel::Sliding
+                           : model == "history" ? FrictionModel::History
+                                                : FrictionModel::Sticking;
       }
       if (auto mu = find(*f, "mu"))
         c.friction.mu = number(*mu, "a number >= 0", [](double x) { return x >= 0; });
@@ -895,7 +895,7 @@ private:
     }
     if (auto i = find(e, "integrator")) {
       s.integrator =
-          choice(*i, {"gear5", "verlet"}) == "gear5" ? IntegratorKind::Gear5 : IntegratorKind::VelocityVerlet;
+          choice(*i, {"gear5", "verlet"}) == "gear5" ? IntegratorChoice::Gear5 : IntegratorChoice::VelocityVerlet;
     }
     if (auto c = find(e, "container_path"))
       s.liggghtsWiggle = choice(*c, {"exact", "liggghts-wiggle"}) == "liggghts-wiggle";

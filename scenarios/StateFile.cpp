@@ -1,6 +1,6 @@
 #include "scenarios/StateFile.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <cstdio>

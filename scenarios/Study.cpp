@@ -1,6 +1,6 @@
 #include "scenarios/Study.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // `pdamp collide`: one binary impact with the run's own contact code.
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/JsonLine.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/particles/MaterialLibrary.h"
 #include "engine/system/BinaryImpact.h"
 

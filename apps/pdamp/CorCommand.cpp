@@ -1,6 +1,6 @@
 // `pdamp cor`: coefficient of restitution e(v) of a sphere impact by the axisymmetric impact FEA.
 #include "apps/pdamp/Commands.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "engine/fea/ImpactSimulation.h"
 #include "scenarios/CorTableFile.h"

@@ -5,7 +5,7 @@
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/JsonLine.h"
 #include "containers/Capacity.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>

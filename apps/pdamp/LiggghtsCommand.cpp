@@ -4,7 +4,7 @@
 // (bench/peers/liggghts/ runs them side by side).
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/LiggghtsDeck.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/MeshExport.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/ScenarioLoader.h"

@@ -1,6 +1,6 @@
 #include "apps/pdamp/LiggghtsDeck.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/PointSimulation.h"
 
 #include <cmath>
@@ -115,15 +115,15 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   for (const auto& nm : names)
     if (nm.empty()) throw InputError(s.sourceFile, 0, "materials", "a particle material has no name");
 
-  const double mu = s.contact.friction.model == FrictionKind::None ? 0.0 : s.contact.friction.mu;
-  if (s.contact.normal == NormalLawKind::LiggghtsHertz)
+  const double mu = s.contact.friction.model == FrictionModel::None ? 0.0 : s.contact.friction.mu;
+  if (s.contact.normal == NormalLaw::LiggghtsHertz)
     d.notes.push_back("contact law: both codes run LIGGGHTS's hertz with tangential history");
   else
     d.notes.push_back(std::string("pdamp's normal law is ") +
-                      (s.contact.normal == NormalLawKind::Gonthier ? "gonthier" : "linear") +
+                      (s.contact.normal == NormalLaw::Gonthier ? "gonthier" : "linear") +
                       ", LIGGGHTS runs hertz with tangential history: not the same contact law (set "
                       "contact.normal: liggghts-hertz for the same law)");
-  if (s.contact.friction.model == FrictionKind::None)
+  if (s.contact.friction.model == FrictionModel::None)
     d.notes.push_back("friction none: coefficientFriction 0 (the tangential spring is capped at zero)");
 
   // The box of the simulation: the container's reach over its stroke plus a margin (boundary f f f).

@@ -3,7 +3,7 @@
 // orientation), so a user can inspect it in any CAD viewer or feed it back as a mesh container.
 #include "apps/pdamp/Commands.h"
 #include "containers/Container.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/MeshExport.h"
 #include "scenarios/ScenarioLoader.h"
 

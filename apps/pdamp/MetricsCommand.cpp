@@ -3,7 +3,7 @@
 // code `pdamp run` uses on its own series, over the scenario's measured window and at its time step.
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/JsonLine.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ForceSeries.h"
 #include "scenarios/ScenarioLoader.h"
 

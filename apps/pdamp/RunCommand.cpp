@@ -9,7 +9,7 @@
 #include "apps/pdamp/Progress.h"
 #include "apps/pdamp/StopSignal.h"
 #include "containers/Capacity.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/MpiDistributor.h"
 #include "scenarios/PointRecorder.h"

@@ -5,7 +5,7 @@
 #include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PointJson.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -4,7 +4,7 @@
 #include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PlotScript.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 
 #include <charconv>

@@ -1,7 +1,7 @@
 // pdamp: simulate and analyse particle dampers. One small file per subcommand; this one only dispatches
 // and turns pdamp's errors into one clear line and a non-zero exit.
 #include "apps/pdamp/Commands.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cstdio>
 #include <exception>

@@ -2,7 +2,7 @@
 // The six inner walls of a rectangular box as analytic planes in the container frame (axes along its edges).
 // A primitive needs no mesh: each wall test is one subtraction. A plain cuboid is centred on the frame's
 // origin; the compartments between horizontal inserts are boxes off the origin (`centre`).
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "engine/collision/Broadphase.h"
 
-#include "engine/core/ChunkedAny.h"
-#include "engine/core/Errors.h"
+#include "core/ChunkedAny.h"
+#include "core/Errors.h"
 
 #include <BulletCollision/BroadphaseCollision/btAxisSweep3.h>
 

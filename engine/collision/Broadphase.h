@@ -12,7 +12,7 @@
 // The list is the set {i < j : |x_i - x_j| < r_i + r_j + s} at the positions of the last rebuild (the cutoff
 // carries a rounding guard of 1e-9 of the world box), sorted lexicographically, so it depends neither on
 // Bullet's hash order nor on the order of insertion. The container is not in the broadphase.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cstdint>
 #include <memory>

@@ -1,7 +1,7 @@
 #include "engine/collision/ContainerWalls.h"
 
 #include "engine/collision/MeshWallQuery.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/SphereTriangleContact.h"
 
 #include <algorithm>

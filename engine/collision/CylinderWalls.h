@@ -5,7 +5,7 @@
 //
 // Contact stiffness: like every wall in pdamp the curved wall is treated as flat for the Hertz radius
 // (R* = r, not r R / (R - r)), so the analytic and the meshed cylinder model the same contact.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cmath>
 

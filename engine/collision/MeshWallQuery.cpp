@@ -1,6 +1,6 @@
 #include "engine/collision/MeshWallQuery.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/SphereTriangleContact.h"
 
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>

@@ -10,7 +10,7 @@
 // of x is listed: it is within r + s/2 of the query point.
 //
 // The mesh is referenced, not copied: it must outlive the query and not change.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 #include "geometry/TriangleMesh.h"
 
 #include <cstdint>

@@ -1,13 +1,21 @@
 #pragma once
 // Tangential contact laws. Both return the force on body i (the one whose contact-point velocity relative to
 // j is v_t) and add the power they dissipate.
-#include "engine/core/FastMath.h"
-#include "engine/core/Vec3.h"
+#include "core/FastMath.h"
+#include "core/Vec3.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace pdamp {
+
+// The tangential laws a run can choose (`contact.friction.model`). History: LIGGGHTS' tangential history
+// model (HistoryFriction.h), only with NormalLaw::LiggghtsHertz.
+enum class FrictionModel { None, Sliding, Sticking, History };
+// The laws with a tangential spring (SpringState), whose energy is stored, not dissipated (EnergyLedger.h).
+constexpr bool hasSpring(FrictionModel f) {
+  return f == FrictionModel::Sticking || f == FrictionModel::History;
+}
 
 // Regularised sliding friction, paper Eq. (15): F_R = -mu |F_N| t tanh(tau |v_t|).
 // Near v_t = 0 it acts as a viscous damper c = mu F_N tau on the tangential mass m_t = 2/7 m*; an explicit

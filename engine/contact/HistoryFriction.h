@@ -8,7 +8,7 @@
 //    shortened to match; when it sticks, the damping -gamma_t v_t is added without a cap;
 //  - k_t = 8 G* sqrt(R* d), gamma_t = -2 sqrt(5/6) beta sqrt(k_t m*) (m*, not the tangential mass 2/7 m*).
 #include "engine/contact/FrictionLaws.h"
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "engine/contact/NormalLaws.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 namespace pdamp {
 

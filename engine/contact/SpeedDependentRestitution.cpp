@@ -1,7 +1,7 @@
 #include "engine/contact/SpeedDependentRestitution.h"
 
 #include "engine/contact/DbarTable.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <algorithm>
 #include <cmath>

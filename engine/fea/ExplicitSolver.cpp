@@ -1,6 +1,6 @@
 #include "engine/fea/ExplicitSolver.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <Eigen/Eigenvalues>
 

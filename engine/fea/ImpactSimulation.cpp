@@ -1,6 +1,6 @@
 #include "engine/fea/ImpactSimulation.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/fea/CylinderMesher.h"
 #include "engine/fea/SphereMesher.h"
 

@@ -1,6 +1,6 @@
 #include "engine/fea/J2PerzynaMaterial.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #include "engine/fea/SphereMesher.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <cmath>
 #include <map>

@@ -3,8 +3,8 @@
 // is contiguous and unpadded, so the loops run on raw pointers that the compiler vectorises), cut into
 // fixed chunks of components on the step's pool when there is one. Each component is updated by the same
 // expression whatever the split, so the results do not depend on it.
-#include "engine/core/Vec3.h"
-#include "engine/core/WorkerPool.h"
+#include "core/Vec3.h"
+#include "core/WorkerPool.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -10,6 +10,9 @@ namespace pdamp {
 
 class WorkerPool;
 
+// The schemes a run can choose (`simulation.integrator`): gear5, verlet.
+enum class IntegratorChoice { Gear5, VelocityVerlet };
+
 class Integrator {
 public:
   virtual ~Integrator() = default;

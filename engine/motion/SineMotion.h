@@ -1,7 +1,7 @@
 #pragma once
 // Prescribed container translation x(t) = X sin(Omega t) along a unit direction (paper Eq. 1), with its
 // analytic derivatives so wall velocities are exact at every contact.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cmath>
 

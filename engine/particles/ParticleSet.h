@@ -1,7 +1,7 @@
 #pragma once
 // All spheres of a simulation as a structure of arrays: one flat array per field, indexed by particle.
 // The step loop walks these arrays; nothing here allocates once the set is built.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <cstddef>
 #include <vector>

@@ -2,7 +2,7 @@
 // The state of a particle bed in the container frame (origin at the box centre, axes along its edges,
 // container at rest): what a fill produces, settling refines, state files store, and every excitation point
 // of a scenario starts from.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #include "engine/system/BinaryImpact.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/system/TimeStepRule.h"
 
 #include <cmath>

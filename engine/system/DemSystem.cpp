@@ -2,12 +2,12 @@
 
 #include "engine/collision/Broadphase.h"
 #include "engine/collision/MeshWallQuery.h"
-#include "engine/contact/ContactLanes.h"
+#include "core/Lanes.h"
 #include "engine/contact/GonthierLaw.h"
 #include "engine/contact/HistoryFriction.h"
-#include "engine/core/ChunkedAny.h"
-#include "engine/core/Errors.h"
-#include "engine/core/WorkerPool.h"
+#include "core/ChunkedAny.h"
+#include "core/Errors.h"
+#include "core/WorkerPool.h"
 #include "engine/integrator/Gear5.h"
 #include "engine/integrator/VelocityVerlet.h"
 
@@ -618,7 +618,7 @@ inline DemSystem::LaneForces DemSystem::laneForces(const LaneLaw& law, int count
   return r;
 }
 
-// The contact forces of one group: geometry, normal law and sliding friction in lanes (ContactLanes.h), the
+// The contact forces of one group: geometry, normal law and sliding friction in lanes (core/Lanes.h), the
 // rare history updates, the spring laws and the sums lane by lane in pair order. Unused lanes repeat lane 0
 // and are discarded.
 template <NormalLaw N, FrictionModel F, class Emit>

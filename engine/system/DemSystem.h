@@ -5,8 +5,8 @@
 //   -> correct -> stability checks.
 // The law combination is chosen once (a template per normal law, friction model and wall kind), never per
 // contact.
+#include "core/Lanes.h"
 #include "engine/collision/ContainerWalls.h"
-#include "engine/contact/ContactLanes.h"
 #include "engine/contact/FrictionLaws.h"
 #include "engine/contact/NormalLaws.h"
 #include "engine/integrator/Integrator.h"
@@ -29,17 +29,9 @@ class Broadphase;
 class MeshWallQuery;
 class WorkerPool;
 
-// History: LIGGGHTS' tangential history model (HistoryFriction.h), only with NormalLaw::LiggghtsHertz.
-enum class FrictionModel { None, Sliding, Sticking, History };
-// The laws with a tangential spring (SpringState), whose energy is stored, not dissipated (EnergyLedger.h).
-constexpr bool hasSpring(FrictionModel f) {
-  return f == FrictionModel::Sticking || f == FrictionModel::History;
-}
-
 // Below this many particles a step is too short to share: waking the threads costs more than they save
 // (bench/bench_scaling).
 inline constexpr int kParallelMinParticles = 4000;
-enum class IntegratorChoice { Gear5, VelocityVerlet };
 // Where the container is at each force evaluation. Exact: motion.position(t). VelocitySteps: as LIGGGHTS
 // 3.8's `fix move/mesh ... wiggle` moves its mesh, by motion.velocity(t) dt per step from the start position
 // (first order: x drifts from X sin(Omega t) by up to V dt, about half a steel contact's overlap at 40 Hz,

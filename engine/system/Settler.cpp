@@ -1,6 +1,6 @@
 #include "engine/system/Settler.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "engine/system/TimeStepRule.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // `dt: auto`: the step is derived from the Hertz contact time of the stiffest contact at the fastest impact
 // the excitation implies, then snapped so that one excitation period is a whole number of steps.
 #include "engine/contact/NormalLaws.h"
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <string>
 #include <vector>

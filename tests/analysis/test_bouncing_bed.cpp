@@ -1,7 +1,7 @@
 // Bouncing-bed design rule (paper Eqs. 18-21) against the paper's Tables 2 and 3, the worked numbers and
 // the eta*(X) table of physics-reference section 6, and a brute-force flight of the lump model.
 #include "analysis/BouncingBed.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <gtest/gtest.h>
 

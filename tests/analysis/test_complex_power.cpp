@@ -3,7 +3,7 @@
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
 #include "analysis/WindowMetrics.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <fftw3.h>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // state, the worked example of physics-reference 5.4, and the pure-mass limit.
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // in the 4 cm cube, placed by the engine's lattice fill, with velocities built for each mode from a seeded
 // generator; plus a four-sphere bed whose metrics are computed by hand.
 #include "analysis/MotionModes.h"
-#include "engine/core/Errors.h"
-#include "engine/core/SplitMix.h"
-#include "engine/system/LatticeFill.h"
+#include "core/Errors.h"
+#include "core/SplitMix.h"
+#include "geometry/LatticeFill.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // and snapshots too, a run killed half-way leaves its finished points readable and the file marked
 // incomplete, and files that are missing, not HDF5 or not pdamp's give InputError naming the file.
 #include "analysis/ResultsFile.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

@@ -4,7 +4,7 @@
 // must sit where the container was at each snapshot's time.
 #include "analysis/ResultsFile.h"
 #include "analysis/XdmfWriter.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/ProceduralMeshes.h"
 
 #include <gtest/gtest.h>

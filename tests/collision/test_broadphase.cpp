@@ -1,8 +1,8 @@
 // Broadphase: the Verlet list must hold every true contact at every step, be the exact skin set at each
 // rebuild (checked against brute force, an independent method), stay lazy, and be deterministic.
 #include "engine/collision/Broadphase.h"
-#include "engine/core/Errors.h"
-#include "engine/core/WorkerPool.h"
+#include "core/Errors.h"
+#include "core/WorkerPool.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // force, an independent method), stay lazy (no requery while a sphere moved less than skin/2), and still
 // hold every true contact at every step of a random walk.
 #include "engine/collision/MeshWallQuery.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/MeshTopology.h"
 #include "geometry/ProceduralMeshes.h"
 #include "geometry/SphereTriangleContact.h"

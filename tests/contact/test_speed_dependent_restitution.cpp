@@ -2,7 +2,7 @@
 #include "engine/contact/DbarSolver.h"
 #include "engine/contact/DbarTable.h"
 #include "engine/contact/SpeedDependentRestitution.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/particles/MaterialLibrary.h"
 #include "engine/system/BinaryImpact.h"
 

@@ -1,5 +1,5 @@
 // The tanh of the contact loop against libm over its whole working range.
-#include "engine/core/FastMath.h"
+#include "core/FastMath.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // WorkerPool: every chunk runs exactly once per run, whatever the thread count, over many short runs (the
 // hand-over between runs is where a pool loses or repeats work); a thread held up in its own block has the
 // rest of that block taken by the others; the lowest chunk's exception is the one rethrown.
-#include "engine/core/WorkerPool.h"
+#include "core/WorkerPool.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Impact FEA against the verification ladder of physics-reference 8.7, on coarse meshes (fast).
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "engine/fea/ImpactSimulation.h"
 #include "engine/fea/ThorntonModel.h"

@@ -1,5 +1,5 @@
 // Hardening curve, radial return and Perzyna increment of J2PerzynaMaterial; the built-in library.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "engine/fea/J2PerzynaMaterial.h"
 

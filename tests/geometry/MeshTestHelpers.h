@@ -1,7 +1,7 @@
 #pragma once
 // Helpers for the geometry tests: scratch files in the build tree, independent OBJ/PLY writers (the import
 // must read what a third-party tool would write), and InputError checks.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "geometry/TriangleMesh.h"
 
 #include <gtest/gtest.h>

@@ -11,7 +11,7 @@
 // starts with "pdamp: input error:", names the file (with ":N:" where a line is expected), the key and the
 // fragment, and leave no results file that reads as complete. Files found at load or study time are also
 // given to loadStudy in-process, which must throw the same error.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/Study.h"
 
 #include <gtest/gtest.h>

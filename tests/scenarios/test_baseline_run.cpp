@@ -1,6 +1,6 @@
 // The paper's validation case end to end: energy balance, complex power against the ledger, determinism,
 // state export/import, and the failure a far too large time step must produce.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/ScenarioLoader.h"

@@ -1,6 +1,6 @@
 // initial_state.fill_direction: a box filled lying on its -x wall and then stood upright. With the ordered
 // layers the lattice's free space ends up towards the +x wall.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/ScenarioLoader.h"
 

@@ -2,7 +2,7 @@
 // measured window and analysed by the code `pdamp run` uses. A synthetic series with a known effective mass
 // gives that mass, whatever the discarded part of the series holds; pdamp's own recorded series, written to a
 // file and read back, gives the run's own numbers; series that do not fit the time step are refused.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/ForceSeries.h"
 #include "scenarios/PointRecorder.h"

@@ -5,7 +5,7 @@
 // prepared). A file in those directories that the table does not list fails too, so a new preset needs its
 // entry (and its line in scenarios/README.md).
 #include "containers/Capacity.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ModelSetup.h"
 #include "scenarios/Study.h"
 

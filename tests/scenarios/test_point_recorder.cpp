@@ -3,7 +3,7 @@
 // energy ledger, and snapshots sit at the asked-for phases with velocities relative to the container's
 // motion.
 #include "analysis/ComplexPower.h"
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/PointRecorder.h"
 #include "scenarios/PointSimulation.h"

@@ -1,5 +1,5 @@
 // contact.restitution in scenario files: a number, a table, Thornton, or per material pair.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ModelSetup.h"
 #include "scenarios/ScenarioLoader.h"
 

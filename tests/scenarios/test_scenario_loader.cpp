@@ -2,7 +2,7 @@
 // input is an InputError naming the file, the exact line and the dotted key.
 #include "scenarios/ScenarioLoader.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <gtest/gtest.h>
 
@@ -143,9 +143,9 @@ TEST(ScenarioLoader, BaselineHasThePapersValues) {
   EXPECT_EQ(aluminium.density, 2702.0);
   EXPECT_EQ(aluminium.youngsModulus, 67.7e9);
   EXPECT_EQ(aluminium.poissonRatio, 0.33);
-  EXPECT_EQ(s.contact.normal, NormalLawKind::Gonthier);
+  EXPECT_EQ(s.contact.normal, NormalLaw::Gonthier);
   EXPECT_EQ(s.contact.restitution.value, 0.8);
-  EXPECT_EQ(s.contact.friction.model, FrictionKind::Sliding);
+  EXPECT_EQ(s.contact.friction.model, FrictionModel::Sliding);
   EXPECT_EQ(s.contact.friction.mu, 0.1);
   EXPECT_EQ(s.contact.friction.tau, 1000.0);
   EXPECT_EQ(s.excitation.direction, Vec3(1, 0, 0));
@@ -157,7 +157,7 @@ TEST(ScenarioLoader, BaselineHasThePapersValues) {
   EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
   EXPECT_EQ(s.simulation.periods, 25);
   EXPECT_EQ(s.simulation.discardPeriods, 5);
-  EXPECT_EQ(s.simulation.integrator, IntegratorKind::Gear5);
+  EXPECT_EQ(s.simulation.integrator, IntegratorChoice::Gear5);
   EXPECT_FALSE(s.simulation.dt.has_value());
   EXPECT_EQ(s.simulation.seed, 1ul);
   EXPECT_TRUE(s.initialState.file.empty());
@@ -174,16 +174,16 @@ TEST(ScenarioLoader, DefaultsFillOptionalSections) {
   EXPECT_EQ(s.container.shape, "box");
   EXPECT_EQ(s.container.size, Vec3(0.1, 0.2, 0.3));
   EXPECT_EQ(s.container.mass, 0.0);
-  EXPECT_EQ(s.contact.normal, NormalLawKind::Gonthier);
+  EXPECT_EQ(s.contact.normal, NormalLaw::Gonthier);
   EXPECT_EQ(s.contact.restitution.value, 0.8);
-  EXPECT_EQ(s.contact.friction.model, FrictionKind::Sliding);
+  EXPECT_EQ(s.contact.friction.model, FrictionModel::Sliding);
   EXPECT_EQ(s.contact.friction.mu, 0.1);
   EXPECT_EQ(s.contact.friction.tau, 1000.0);
   EXPECT_EQ(s.excitation.direction, Vec3(1, 0, 0));
   EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
   EXPECT_EQ(s.simulation.periods, 25);
   EXPECT_EQ(s.simulation.discardPeriods, 5);
-  EXPECT_EQ(s.simulation.integrator, IntegratorKind::Gear5);
+  EXPECT_EQ(s.simulation.integrator, IntegratorChoice::Gear5);
   EXPECT_FALSE(s.simulation.dt.has_value());
   EXPECT_EQ(s.simulation.seed, 1ul);
 }
@@ -213,18 +213,18 @@ TEST(ScenarioLoader, AllKeysOtherThanDefaultsAreRead) {
          "18446744073709551615}\n";
   const Scenario s = load(text);
   EXPECT_EQ(s.container.mass, 0.165);
-  EXPECT_EQ(s.contact.friction.model, FrictionKind::Sticking);
+  EXPECT_EQ(s.contact.friction.model, FrictionModel::Sticking);
   EXPECT_EQ(s.contact.friction.mu, 0.3);
   EXPECT_EQ(s.contact.friction.tau, 50.0);
   EXPECT_EQ(s.simulation.periods, 7);
   EXPECT_EQ(s.simulation.discardPeriods, 0);
-  EXPECT_EQ(s.simulation.integrator, IntegratorKind::VelocityVerlet);
+  EXPECT_EQ(s.simulation.integrator, IntegratorChoice::VelocityVerlet);
   ASSERT_TRUE(s.simulation.dt.has_value());
   EXPECT_EQ(*s.simulation.dt, 2.5e-7);
   EXPECT_EQ(s.simulation.seed, 18446744073709551615ul);
 
   const Scenario none = load(edited("model: sliding", "model: none"));
-  EXPECT_EQ(none.contact.friction.model, FrictionKind::None);
+  EXPECT_EQ(none.contact.friction.model, FrictionModel::None);
 }
 
 TEST(ScenarioLoader, NormalLawsAndTheirOwnKeys) {
@@ -232,17 +232,17 @@ TEST(ScenarioLoader, NormalLawsAndTheirOwnKeys) {
   const std::string from = "  normal: gonthier\n  restitution: 0.8\n  friction: {model: sliding, mu: 0.1}\n";
   const Scenario l =
       load(edited(from, "  normal: liggghts-hertz\n  restitution: 0.7\n  friction: {mu: 0.25}\n"));
-  EXPECT_EQ(l.contact.normal, NormalLawKind::LiggghtsHertz);
-  EXPECT_EQ(l.contact.friction.model, FrictionKind::History);
+  EXPECT_EQ(l.contact.normal, NormalLaw::LiggghtsHertz);
+  EXPECT_EQ(l.contact.friction.model, FrictionModel::History);
   EXPECT_EQ(l.contact.friction.mu, 0.25);
   EXPECT_EQ(l.contact.restitution.value, 0.7);
   const Scenario lin = load(edited(
       from,
       "  normal: linear\n  restitution: 0.8\n  reference_speed_m_s: 0.75\n  friction: {model: sliding}\n"));
-  EXPECT_EQ(lin.contact.normal, NormalLawKind::Linear);
+  EXPECT_EQ(lin.contact.normal, NormalLaw::Linear);
   ASSERT_TRUE(lin.contact.referenceSpeed.has_value());
   EXPECT_EQ(*lin.contact.referenceSpeed, 0.75);
-  EXPECT_EQ(lin.contact.friction.model, FrictionKind::Sliding);
+  EXPECT_EQ(lin.contact.friction.model, FrictionModel::Sliding);
 }
 
 TEST(ScenarioLoader, InitialStateResolvesAgainstTheScenarioDirectory) {

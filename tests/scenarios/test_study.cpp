@@ -1,6 +1,6 @@
 // Studies: excitation grids and point lists, sweep axes and named variants, which cases share a bed, and a
 // runner whose results do not depend on the thread count.
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 #include "scenarios/ScenarioLoader.h"
 #include "scenarios/Study.h"
 #include "scenarios/StudyRunner.h"

@@ -5,7 +5,7 @@
 // the two paths reads the wrong kind's constants. And a lane group that holds contacts of different kinds
 // must give each its own constants: simultaneous impacts of big and small spheres rebound with the linear
 // law's exact restitution.
-#include "engine/system/LatticeFill.h"
+#include "geometry/LatticeFill.h"
 #include "tests/system/SceneHelpers.h"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // container force on 1 (the serial loop), 2 and 3 threads, for every normal law, friction law and wall kind.
 // The same scene checks DemSystem::run, whose steps fuse the corrector with the next predictor, against
 // single steps.
-#include "engine/core/Errors.h"
-#include "engine/system/LatticeFill.h"
+#include "core/Errors.h"
+#include "geometry/LatticeFill.h"
 #include "geometry/ProceduralMeshes.h"
 #include "tests/system/SceneHelpers.h"
 

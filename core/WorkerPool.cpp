@@ -1,6 +1,6 @@
-#include "engine/core/WorkerPool.h"
+#include "core/WorkerPool.h"
 
-#include "engine/core/Errors.h"
+#include "core/Errors.h"
 
 #include <string>
 

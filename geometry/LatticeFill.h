@@ -9,7 +9,7 @@
 // (pitch 2r) hold more, as in a box two spheres high, they are used instead. Full layers are filled from the
 // bottom; the seed chooses which sites of the top, partial layer are used. Polydisperse beds use the sites of
 // the largest radius.
-#include "engine/core/Vec3.h"
+#include "core/Vec3.h"
 
 #include <functional>
 #include <string>

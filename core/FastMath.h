@@ -86,7 +86,7 @@ inline constexpr Exp2Entry kExp2By64[64] = {
 // polynomial (truncation < 4e-17 relative). ln2/64 is split Cody-Waite style (hi has 33 significant bits,
 // so n hi is exact for n < 2^20) and round(y 64/ln2) comes from the 1.5 2^52 shifter, both exact in IEEE
 // double with round-to-nearest: the result is within about 0.5 ulp and deterministic on every x86-64.
-// The constants and the polynomial are shared with the vector-lane copy (engine/contact/ContactLanes.h).
+// The constants and the polynomial are shared with the vector-lane copy (core/Lanes.h).
 inline constexpr double kExpShift = 0x1.8p52;
 inline constexpr double kInvLn2By64 = 0x1.71547652b82fep+6;
 inline constexpr double kLn2By64Hi = 0x1.62e42fef00000p-7;

@@ -1,7 +1,7 @@
-#include "engine/system/LatticeFill.h"
+#include "geometry/LatticeFill.h"
 
-#include "engine/core/Errors.h"
-#include "engine/core/SplitMix.h"
+#include "core/Errors.h"
+#include "core/SplitMix.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // does not depend on how the threads took the chunks. For the per-step checks of a threaded step (the
 // broadphase's displacement check, the finiteness of the positions), which at 10^5 spheres would otherwise
 // stream the positions serially while the other threads wait.
-#include "engine/core/WorkerPool.h"
+#include "core/WorkerPool.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,6 +1,6 @@
 // Ordered-layer fill: capacities in the paper's cube, no overlaps, inside the box, seeded and deterministic.
-#include "engine/core/Errors.h"
-#include "engine/system/LatticeFill.h"
+#include "core/Errors.h"
+#include "geometry/LatticeFill.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 // depend on the lane or on what the other lanes hold. Branches become selects: both sides are computed and
 // one is kept, so a side that would divide by zero or overflow is computed and thrown away (no trap: pdamp
 // runs with floating-point exceptions masked).
-#include "engine/core/FastMath.h"
+#include "core/FastMath.h"
 
 #include <bit>
 #include <cmath>
