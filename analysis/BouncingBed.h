@@ -1,6 +1,6 @@
 #pragma once
 // Design rule for the bouncing-bed mode (Bannerman et al. 2011, Sack et al. 2013, as used in the paper,
-// Eqs. 18-21; physics-reference section 6).
+// Eqs. 18-21; docs/physics.md 6).
 //
 // Model: zero gravity, 1-D motion along the shaking axis, the bed moves as one lump of mass m_bed, every
 // bed-wall collision is perfectly inelastic, the container motion x = X sin(Omega t) is prescribed, two

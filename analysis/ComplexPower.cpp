@@ -161,7 +161,7 @@ PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span
   }
   binsOne(velocityBins);
 
-  // X^ = 2 X_1 / n for a period and 2 X_M / N for the window (physics-reference 5.2); e^{-i omega t0}
+  // X^ = 2 X_1 / n for a period and 2 X_M / N for the window (docs/physics.md 5.2); e^{-i omega t0}
   // refers the phases to t = 0.
   PeriodResolvedPower r;
   r.periods.reserve(periods);
@@ -222,7 +222,7 @@ std::complex<double> SingleBinProjector::amplitude(double windowLength) const {
     throw InputError("SingleBinProjector: window length must be finite and > 0, got " +
                      formatNumber(windowLength));
   }
-  return (2.0 / windowLength) * sum(); // physics-reference 5.2: F^ = (2/T_w) sum f e^{-i omega t} dt
+  return (2.0 / windowLength) * sum(); // docs/physics.md 5.2: F^ = (2/T_w) sum f e^{-i omega t} dt
 }
 
 } // namespace pdamp

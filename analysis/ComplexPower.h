@@ -1,5 +1,5 @@
 #pragma once
-// Complex power of a harmonically driven damper (paper Sect. 2.2, Eqs. 3-5; physics-reference Sect. 5).
+// Complex power of a harmonically driven damper (paper Sect. 2.2, Eqs. 3-5; docs/physics.md 5).
 //
 // Phasor convention: a signal x(t) = Re(X^ e^{i Omega t}) has the single-sided complex amplitude X^.
 // Force sign: F is the force the container exerts on the bed along the excitation direction (positive along
@@ -45,7 +45,7 @@ PeriodResolvedPower periodResolvedPower(std::span<const double> force, std::span
                                         double dt, double omega, double startTime = 0.0);
 
 // (1/N) sum_k f_k v_k with compensated summation. Over whole periods with a pure-cosine velocity this equals
-// Re P of complexPower to rounding (Parseval; physics-reference 5.3); the DEM energy ledger checks against
+// Re P of complexPower to rounding (Parseval; docs/physics.md 5.3); the DEM energy ledger checks against
 // it. Throws InputError if the sizes differ or are zero.
 double meanPower(std::span<const double> force, std::span<const double> velocity);
 

@@ -36,7 +36,7 @@ DamperMetrics damperMetrics(const ComplexPowerResult& cp, double omega, double s
 
   DamperMetrics m;
   m.pDiss = cp.pDiss;
-  // m_con a^ conj(V^)/2 = i Omega m_con |V^|^2 / 2: purely reactive (physics-reference 5.4).
+  // m_con a^ conj(V^)/2 = i Omega m_con |V^|^2 / 2: purely reactive (docs/physics.md 5.4).
   m.pMax = cp.pMax + 0.5 * omega * containerMass * v2;
   m.eDissPerRad = m.pDiss / omega;                          // paper Eq. (6)
   m.eDissPerCycle = 2.0 * std::numbers::pi * m.eDissPerRad; // Eq. (7)

@@ -1,5 +1,5 @@
 #pragma once
-// Damper figures of merit from the complex power (paper Eqs. 6-10; physics-reference 5.1).
+// Damper figures of merit from the complex power (paper Eqs. 6-10; docs/physics.md 5.1).
 #include "analysis/ComplexPower.h"
 
 #include <complex>

@@ -1,6 +1,6 @@
 #pragma once
 // Length units a mesh file may be written in. pdamp is SI inside: a coordinate c in the file is c * metres()
-// metres. Units are a required key for imported meshes (architecture.md, "Mesh walls").
+// metres. Units are a required key for imported meshes (docs/architecture.md, "Mesh walls").
 #include "core/Errors.h"
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Welding, adjacency, the closed-surface checks, orientation, and edge/vertex ownership of a triangle mesh
-// (architecture.md, "Mesh walls (lessons from LIGGGHTS ...)"; docs/meshes.md has the rules in prose).
+// (docs/architecture.md, "Mesh walls"; docs/meshes.md has the rules in prose).
 //
 // Ownership is what lets the narrowphase (SphereTriangleContact) count every wall contact exactly once:
 //   - a face belongs to its triangle;

@@ -1,6 +1,6 @@
 #pragma once
 // Particle-particle broadphase: Bullet's bt32BitAxisSweep3 used only as a pair finder, wrapped in a Verlet
-// neighbour list with skin s (architecture.md, "Key abstractions" -> Broadphase). Positions are sphere
+// neighbour list with skin s (docs/architecture.md, "Broadphase"). Positions are sphere
 // centres in the inertial frame. No Bullet type appears here.
 //
 // Guarantee (checked by tests/collision/test_broadphase.cpp): after every update(x), each pair (i, j) with

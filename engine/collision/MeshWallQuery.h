@@ -1,8 +1,8 @@
 #pragma once
 // Candidate triangles of a mesh wall for each sphere: the container's triangles in a Bullet
-// btBvhTriangleMeshShape over a zero-copy btTriangleIndexVertexArray (architecture.md, ContainerQuery),
-// queried per sphere, in the container frame, with the sphere's box fattened by the skin s, and filtered by
-// the exact distance in double. No Bullet type appears here.
+// btBvhTriangleMeshShape over a zero-copy btTriangleIndexVertexArray (docs/architecture.md, "Mesh wall
+// query"), queried per sphere, in the container frame, with the sphere's box fattened by the skin s, and
+// filtered by the exact distance in double. No Bullet type appears here.
 //
 // Laziness: a sphere's list is the set of triangles within r + s of its centre at its last query (plus a
 // rounding guard of 1e-9 of the mesh's bounding-box diagonal), and it is requeried only when the centre has

@@ -1,7 +1,7 @@
 #pragma once
 // A body's mesh in the (r, z) half plane, r >= 0: nodes, 4-node quads (counter-clockwise), the ordered
 // surface chain that may touch the partner, clamped nodes, and the node used for the paper's centre-node
-// velocity (physics-reference 8.2, 8.6).
+// velocity (docs/physics.md 8.2, 8.6).
 #include <Eigen/Core>
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // Graded quad mesh of the paper's wall: a cylinder whose diameter and length equal the sphere's diameter,
-// outer contour clamped (Sect. 3.2.3; physics-reference 8.5).
+// outer contour clamped (Sect. 3.2.3; docs/physics.md 8.5).
 #include "engine/fea/AxisymmetricMesh.h"
 #include "engine/fea/MeshGrading.h"
 

@@ -1,10 +1,10 @@
 #pragma once
-// Explicit axisymmetric dynamics for the sphere-impact FEA (physics-reference 8.2-8.5).
+// Explicit axisymmetric dynamics for the sphere-impact FEA (docs/physics.md 8.2-8.5).
 //
 // Small-strain kinematics (B from the reference configuration; contact in current coordinates), 4-node
 // quads with one-point quadrature and Flanagan-Belytschko stiffness hourglass control, row-sum lumped mass
 // (2x2 Gauss, so axis nodes carry mass), central differences at a fixed step from an element-eigenvalue
-// bound. Everything is per radian: the 2 pi appears in neither mass nor force (physics-reference 8.4) and
+// bound. Everything is per radian: the 2 pi appears in neither mass nor force (docs/physics.md 8.4) and
 // only in the reported forces, masses and energies. Contact: a rigid frictionless plane by kinematic
 // constraint, or two deformable bodies by a two-pass node-to-segment penalty.
 #include "engine/fea/AxisymmetricMesh.h"
@@ -14,7 +14,7 @@
 
 namespace pdamp {
 
-// How two deformable bodies are kept apart (physics-reference 8.5).
+// How two deformable bodies are kept apart (docs/physics.md 8.5).
 enum class SurfaceContactMethod {
   // Forward-increment constraint (Carpenter, Taylor & Katona 1991): contact forces chosen so no slave node
   // ends the step inside a master segment, by projected Gauss-Seidel over the active node-segment pairs.
@@ -29,7 +29,7 @@ struct SolverOptions {
   // dt = timeStepFactor * 2 / omega_max with omega_max the largest element eigenfrequency, an upper bound
   // of the mesh's (Irons' element eigenvalue theorem). Leave room for the penalty springs.
   double timeStepFactor = 0.8;
-  double hourglassCoefficient = 0.05; // eps_hg of physics-reference 8.2
+  double hourglassCoefficient = 0.05; // eps_hg of docs/physics.md 8.2
   // Penalty stiffness k = s m*/dt^2 per contact (m* the reduced slave-master mass): omega dt = sqrt(s).
   double penaltyScale = 0.5;
   SurfaceContactMethod surfaceContact = SurfaceContactMethod::Kinematic;
@@ -44,7 +44,7 @@ struct EnergyState {
   double plastic = 0.0;
   double hourglass = 0.0;
   double contactWork = 0.0;
-  // (E_kin + W_int + E_hg - W_contact - E_0) / E_0: the discrete energy balance (physics-reference 8.6).
+  // (E_kin + W_int + E_hg - W_contact - E_0) / E_0: the discrete energy balance (docs/physics.md 8.6).
   double balanceError() const { return (kinetic + internal + hourglass - contactWork - initial) / initial; }
 };
 
@@ -77,7 +77,7 @@ public:
   // Axial contact force on a body [N] at the last step (upwards positive).
   double contactForce(int body) const;
   double bodyMass(int body) const;
-  // Momentum / mass, the exact rigid-body axial velocity (physics-reference 8.6), at the last step.
+  // Momentum / mass, the exact rigid-body axial velocity (docs/physics.md 8.6), at the last step.
   double meanVelocityZ(int body) const;
   // Kinetic energy of a body [J] at the last step.
   double kineticEnergy(int body) const;

@@ -1,7 +1,6 @@
 #pragma once
 // Quasi-static flow curve sigma_y(p) of an isotropically hardening metal: piecewise linear in the equivalent
-// plastic strain p, constant beyond the last point (physics-reference 8.3, "tabulate the quasi-static
-// curves").
+// plastic strain p, constant beyond the last point (docs/physics.md 8.3).
 #include <span>
 #include <utility>
 #include <vector>

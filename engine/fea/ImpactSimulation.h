@@ -1,6 +1,6 @@
 #pragma once
 // Normal impact of an elastic-viscoplastic sphere, simulated by axisymmetric explicit FEA, giving the
-// velocity-dependent coefficient of restitution e(v) for DEM tables (paper Sect. 3.2.3, physics-reference 8).
+// velocity-dependent coefficient of restitution e(v) for DEM tables (paper Sect. 3.2.3, docs/physics.md 8).
 // Runs offline; never inside a DEM step.
 #include "engine/fea/ExplicitSolver.h"
 #include "engine/fea/FeaMaterialLibrary.h"
@@ -36,7 +36,7 @@ struct ImpactResult {
   double restitution = 0.0;           // e from the mass-weighted mean axial velocity (8.6; paper Eq. 17)
   double restitutionCentreNode = 0.0; // the paper's measure: centre-node velocity, mean of the last 200 steps
   double contactTime = 0.0;           // first to last step with a contact force [s]
-  double hertzContactTime = 0.0;      // elastic Hertz estimate for the same pair and speed [s] (ref. 2)
+  double hertzContactTime = 0.0;      // Hertz estimate for the same pair and speed [s] (docs/physics.md 2)
   double maxContactForce = 0.0;       // [N]
   double maxPlasticStrain = 0.0;      // largest equivalent plastic strain in either body
   double sphereMaxPlasticStrain = 0.0;
@@ -63,7 +63,7 @@ public:
   const ImpactSetup& setup() const { return setup_; }
   const AxisymmetricMesh& sphereMesh() const { return sphereMesh_; }
   const AxisymmetricMesh& partnerMesh() const { return partnerMesh_; } // empty unless ClampedCylinder
-  // Elastic Hertz contact time 2.868 (m*^2 / (R* E*^2 v))^(1/5) for this pair (physics-reference 2).
+  // Elastic Hertz contact time 2.868 (m*^2 / (R* E*^2 v))^(1/5) for this pair (docs/physics.md 2).
   double hertzContactTime(double impactSpeed) const;
 
 private:

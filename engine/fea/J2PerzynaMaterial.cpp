@@ -66,7 +66,7 @@ double J2PerzynaMaterial::plasticIncrement(double qTrial, double plasticStrain, 
 double J2PerzynaMaterial::radialReturn(double* stress, double mean, double qTrial, double& plasticStrain,
                                        double dt) const {
   const double dp = plasticIncrement(qTrial, plasticStrain, dt);
-  // Radial return: s = s_trial (1 - 3 G dp / q_trial) (physics-reference 8.3, step 4).
+  // Radial return: s = s_trial (1 - 3 G dp / q_trial) (docs/physics.md 8.3).
   const double scale = 1.0 - 3.0 * shear_ * dp / qTrial;
   for (int k = 0; k < 3; ++k) stress[k] = mean + scale * (stress[k] - mean);
   stress[3] *= scale;
@@ -94,7 +94,7 @@ double J2PerzynaMaterial::rateIndependentIncrement(double qTrial, double plastic
 double J2PerzynaMaterial::perzynaIncrement(double qTrial, double plasticStrain, double dt) const {
   // Unknown x = beta - 1 = (dp/(gamma dt))^m, so dp = gamma dt x^(1/m). In x the residual
   //   F(x) = q_trial - 3 G dp(x) - sigma_y(p_n + dp(x)) (1 + x)
-  // is smooth at x = 0 for m <= 1 (in dp it has infinite slope there, physics-reference 8.3), decreasing,
+  // is smooth at x = 0 for m <= 1 (in dp it has infinite slope there, docs/physics.md 8.3), decreasing,
   // with F(0) > 0 and F(q_trial/sigma_y(p_n) - 1) <= 0 since sigma_y never decreases. Newton inside that
   // bracket, bisection whenever Newton leaves it.
   const double c = rate_->gamma * dt;

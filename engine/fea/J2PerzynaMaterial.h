@@ -1,6 +1,6 @@
 #pragma once
 // Small-strain J2 (von Mises) plasticity with isotropic hardening and Perzyna overstress, for the
-// axisymmetric impact FEA (physics-reference 8.3, paper Eq. (16)).
+// axisymmetric impact FEA (docs/physics.md 8.3, paper Eq. (16)).
 //
 // Stress and strain are 4-vectors (rr, zz, tt, rz) with engineering shear strain gamma_rz; the hoop
 // component tt is a genuine state variable. Rate dependence: sigma_d = beta sigma_y(p),
@@ -29,7 +29,7 @@ public:
                                    double density);
 
   // The same material without plasticity / without rate dependence / with a flat curve at the initial
-  // yield stress (for the verification ladder, physics-reference 8.7).
+  // yield stress (for the verification ladder, docs/physics.md 8.7).
   J2PerzynaMaterial elasticOnly() const;
   J2PerzynaMaterial rateIndependent() const;
   J2PerzynaMaterial perfectlyPlastic() const;
@@ -41,10 +41,10 @@ public:
   double shearModulus() const { return shear_; }
   double lameLambda() const { return lambda_; }
   double bulkModulus() const { return lambda_ + 2.0 / 3.0 * shear_; }
-  // Plane-strain (P-wave) modulus lambda + 2 mu and the dilatational wave speed c_d (physics-reference 8.4).
+  // Plane-strain (P-wave) modulus lambda + 2 mu and the dilatational wave speed c_d (docs/physics.md 8.4).
   double pWaveModulus() const { return lambda_ + 2.0 * shear_; }
   double waveSpeed() const { return std::sqrt(pWaveModulus() / density_); }
-  // E/(1 - nu^2): the modulus a rigid plane sees (physics-reference 8.1).
+  // E/(1 - nu^2): the modulus a rigid plane sees (docs/physics.md 8.1).
   double planeStrainModulus() const { return youngsModulus_ / (1.0 - poissonRatio_ * poissonRatio_); }
 
   bool isElastic() const { return hardening_.empty(); }
@@ -81,8 +81,8 @@ public:
     return dp;
   }
 
-  // The plastic increment dp solving q_trial - 3 G dp = beta(dp/dt) sigma_y(p_n + dp) (physics-reference 8.3,
-  // step 3); exposed for tests. Requires qTrial > sigma_y(p_n).
+  // The plastic increment dp solving q_trial - 3 G dp = beta(dp/dt) sigma_y(p_n + dp) (docs/physics.md 8.3);
+  // exposed for tests. Requires qTrial > sigma_y(p_n).
   double plasticIncrement(double qTrial, double plasticStrain, double dt) const;
 
 private:

@@ -1,5 +1,5 @@
 #pragma once
-// Graded quad mesh of a sphere's meridian half disc (physics-reference 8.6; the paper's CAX4R mesh, Sect.
+// Graded quad mesh of a sphere's meridian half disc (docs/physics.md 8.6; the paper's CAX4R mesh, Sect.
 // 3.2.3): fine at the contact pole, coarse far from it.
 #include "engine/fea/AxisymmetricMesh.h"
 #include "engine/fea/MeshGrading.h"

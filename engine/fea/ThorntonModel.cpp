@@ -99,7 +99,7 @@ double ThorntonModel::maxContactRadius(double impactSpeed, double limitingPressu
   const double vy = thorntonYieldVelocity(r, mass_, e, p);
   double delta;
   if (v <= vy) {
-    const double k = 4.0 / 3.0 * e * std::sqrt(r); // Hertz, physics-reference 2
+    const double k = 4.0 / 3.0 * e * std::sqrt(r); // Hertz, docs/physics.md 2
     delta = std::pow(5.0 * mass_ * v * v / (4.0 * k), 0.4);
   } else {
     // Thornton 1997: yield at delta_y, F_y; then F = F_y + pi p_y R* (delta - delta_y) until the energy is

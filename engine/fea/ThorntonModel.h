@@ -1,6 +1,6 @@
 #pragma once
 // Thornton (1997) coefficient of restitution of elastic-perfectly plastic spheres, optionally with a
-// Perzyna rate-scaled limiting pressure (physics-reference 7.1, 7.3). Cheap enough to call from the DEM when
+// Perzyna rate-scaled limiting pressure (docs/physics.md 7.1, 7.3). Cheap enough to call from the DEM when
 // a contact starts.
 #include "engine/fea/J2PerzynaMaterial.h"
 
@@ -8,7 +8,7 @@
 
 namespace pdamp {
 
-// Yield velocity v_y = sqrt(pi^5 R*^3 p_y^5 / (30 E*^4 m*)) (physics-reference 7.1).
+// Yield velocity v_y = sqrt(pi^5 R*^3 p_y^5 / (30 E*^4 m*)) (docs/physics.md 7.1).
 double thorntonYieldVelocity(double effectiveRadius, double effectiveMass, double effectiveModulus,
                              double limitingPressure);
 // e(v; R*, m*, E*, p_y): 1 for v <= v_y, else with x = v_y/v
@@ -30,13 +30,13 @@ public:
   ThorntonModel(double effectiveRadius, double effectiveMass, double effectiveModulus,
                 double limitingPressure);
   // General: the pair's limiting pressure is the smallest of the bodies' (the contact pressure is common to
-  // both, physics-reference 7.1), each rate-scaled at the contact strain-rate scale v/a (7.3).
+  // both, docs/physics.md 7.1), each rate-scaled at the contact strain-rate scale v/a (7.3).
   ThorntonModel(double effectiveRadius, double effectiveMass, double effectiveModulus,
                 std::vector<YieldSource> sources);
 
   // Sphere of radius r1 against a sphere of radius r2 (r2 <= 0: a wall of infinite radius and mass).
   // p_y = pressureFactor * initial yield stress of each material (1.6: first yield under Hertz pressure,
-  // physics-reference 7.1); rateScaled adds each material's Perzyna factor.
+  // docs/physics.md 7.1); rateScaled adds each material's Perzyna factor.
   static ThorntonModel forPair(const J2PerzynaMaterial& m1, double r1, const J2PerzynaMaterial& m2, double r2,
                                bool rateScaled, double pressureFactor = 1.6);
 

@@ -8,9 +8,9 @@
 namespace pdamp {
 
 namespace {
-// Second-order corrector, velocity-dependent forces (physics-reference 4.2, q = 6).
+// Second-order corrector, velocity-dependent forces (docs/physics.md 4.2, q = 6).
 constexpr double kC0 = 3.0 / 16.0, kC1 = 251.0 / 360.0, kC3 = 11.0 / 18.0, kC4 = 1.0 / 6.0, kC5 = 1.0 / 60.0;
-// First-order corrector, 5 values (physics-reference 4.2).
+// First-order corrector, 5 values (docs/physics.md 4.2).
 constexpr double kZ0 = 251.0 / 720.0, kZ2 = 11.0 / 12.0, kZ3 = 1.0 / 3.0, kZ4 = 1.0 / 24.0;
 } // namespace
 

@@ -1,9 +1,9 @@
 #pragma once
 // Fifth-order Gear predictor-corrector in Nordsieck form (Gear 1971; Allen & Tildesley 1987).
 // Translation: 6 scaled values y_k = dt^k/k! x^(k), corrector set for velocity-dependent forces
-// (3/16, 251/360, 1, 11/18, 1/6, 1/60), physics-reference 4.2. Rotation (I w' = M is first order):
+// (3/16, 251/360, 1, 11/18, 1/6, 1/60), docs/physics.md 4.2. Rotation (I w' = M is first order):
 // 5 scaled values of w with (251/720, 1, 11/12, 1/3, 1/24), which is the same scheme the translational set
-// applies to the velocity chain, so both share order and stability (physics-reference 4.3).
+// applies to the velocity chain, so both share order and stability (docs/physics.md 4.3).
 #include "engine/integrator/Integrator.h"
 
 #include <array>

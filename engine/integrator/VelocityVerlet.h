@@ -1,5 +1,5 @@
 #pragma once
-// Velocity Verlet (physics-reference 4.4), kept beside Gear5 for comparison, and the integrator of LIGGGHTS
+// Velocity Verlet (docs/physics.md 4.4), kept beside Gear5 for comparison, and the integrator of LIGGGHTS
 // (fix nve/sphere), which the side by side runs. Velocity-dependent forces are evaluated with the half-step
 // velocity v* = v_n + a_n dt/2, the usual DEM compromise.
 #include "engine/integrator/Integrator.h"

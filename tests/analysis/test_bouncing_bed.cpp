@@ -1,5 +1,5 @@
 // Bouncing-bed design rule (paper Eqs. 18-21) against the paper's Tables 2 and 3, the worked numbers and
-// the eta*(X) table of physics-reference section 6, and a brute-force flight of the lump model.
+// the eta*(X) table of docs/physics.md 6, and a brute-force flight of the lump model.
 #include "analysis/BouncingBed.h"
 #include "core/Errors.h"
 
@@ -38,7 +38,7 @@ TEST(BouncingBed, PaperTable2AnalyticRow) {
 // Section 3.3 of the paper (Fig. 7): 550 spheres of r = 2.5 mm, N_max = 573: X_opt = 0.51 mm.
 TEST(BouncingBed, PaperFigure7OptimalStroke) {
   const BouncingBedDesign d = designBouncingBed({550, 573, kCubeEdge, 550 * sphereMass(0.0025)}, 50.0);
-  EXPECT_NEAR(d.kappa, 0.0401, 0.00005); // physics-reference 6 quotes 4 digits
+  EXPECT_NEAR(d.kappa, 0.0401, 0.00005); // docs/physics.md 6 quotes 4 digits
   EXPECT_NEAR(d.clearance / kMm, 1.61, kHalfDigitMm);
   EXPECT_NEAR(d.xOpt / kMm, 0.51, kHalfDigitMm);
 }
@@ -95,11 +95,11 @@ TEST(BouncingBed, PaperTable3LiteralMassMissesThe25mmColumn) {
   EXPECT_GT(std::abs(x - 2.42), 0.1);
 }
 
-// Physics-reference 6, worked example: 58 spheres of 5 mm at 50 Hz. Quoted to 3 digits (Gamma and P to
+// docs/physics.md 6, worked example: 58 spheres of 5 mm at 50 Hz. Quoted to 3 digits (Gamma and P to
 // their printed digits), so the tolerances are half a unit of the last quoted digit.
 TEST(BouncingBed, WorkedExample58SpheresAt50Hz) {
   const double bedMass = 58 * sphereMass(0.005);
-  EXPECT_NEAR(bedMass, 0.2369, 0.00005); // physics-reference 5.4
+  EXPECT_NEAR(bedMass, 0.2369, 0.00005); // docs/physics.md 5.4
   const BouncingBedDesign d = designBouncingBed({58, 65, kCubeEdge, bedMass}, 50.0);
   EXPECT_NEAR(d.fillRatio, 58.0 / 65.0, 1e-15);
   EXPECT_NEAR(d.kappa, 7.0 / 65.0, 1e-15);
@@ -116,7 +116,7 @@ TEST(BouncingBed, WorkedExample58SpheresAt50Hz) {
   EXPECT_NEAR(*bouncingBedEnergyPerCycle(d.xOpt, 50.0, d.clearance, bedMass), d.eCycleMax, 1e-12);
 }
 
-// Physics-reference 6, table of the impact phase and eta* against X/X_opt, printed with 3 decimals: half a
+// docs/physics.md 6, table of the impact phase and eta* against X/X_opt, printed with 3 decimals: half a
 // unit of the last digit, +- 0.0005.
 TEST(BouncingBed, EtaStarAgainstStrokeTable) {
   struct Row {

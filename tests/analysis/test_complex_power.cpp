@@ -1,5 +1,5 @@
 // complexPower and periodResolvedPower (FFTW), meanPower and SingleBinProjector on synthetic drive forces
-// whose complex power is known in closed form (physics-reference 5.1-5.3).
+// whose complex power is known in closed form (docs/physics.md 5.1-5.3).
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
 #include "analysis/WindowMetrics.h"
@@ -108,7 +108,7 @@ TEST_P(WholePeriods, RecoversDampingAndMassWithHarmonicsAndDc) {
   EXPECT_EQ(cp.periods, periods);
   EXPECT_EQ(cp.samples, static_cast<std::size_t>(n * periods));
   EXPECT_LT(relErr(cp.velocityAmplitude, s.speed), 1e-12);
-  EXPECT_NEAR(std::abs(cp.velocityAmplitude), 0.314159, 5e-7); // physics-reference 5.2
+  EXPECT_NEAR(std::abs(cp.velocityAmplitude), 0.314159, 5e-7); // docs/physics.md 5.2
   EXPECT_LT(relErr(cp.forceAmplitude, s.forceAmplitude()), 1e-9);
   EXPECT_NEAR(cp.pDiss, s.pDiss(), 1e-9 * s.pDiss());
   EXPECT_NEAR(cp.pMax, 0.5 * s.omega * s.mass * s.speed * s.speed, 1e-9 * cp.pMax);
@@ -118,7 +118,7 @@ TEST_P(WholePeriods, RecoversDampingAndMassWithHarmonicsAndDc) {
   const DamperMetrics m = damperMetrics(cp, s.omega, s.speed, s.mass, 0.0);
   EXPECT_NEAR(m.effectiveMass.real(), s.mass, 1e-9 * s.mass);
   EXPECT_NEAR(m.effectiveMass.imag(), -s.damping / s.omega, 1e-9 * s.damping / s.omega);
-  EXPECT_NEAR(m.effectiveMass.imag(), -0.00955, 5e-6); // physics-reference 5.1: 0.2 - 0.00955 i
+  EXPECT_NEAR(m.effectiveMass.imag(), -0.00955, 5e-6); // docs/physics.md 5.1: 0.2 - 0.00955 i
 }
 
 // Test 1 with noise: the error is exactly the noise's own projection onto the bin (linearity), and that is
@@ -182,7 +182,7 @@ TEST(ComplexPower, MeanPowerEqualsRealPartOfPower) {
     const ComplexPowerResult cp = complexPower(sig.f, sig.v, dt, s.omega);
     const double mean = meanPower(sig.f, sig.v);
     EXPECT_NEAR(mean, cp.pDiss, 1e-12 * std::abs(cp.pDiss)) << "n = " << n;
-    // And both differ from the noise-free 1/2 c V^2 (physics-reference 5.2 quotes 0.149107 against 0.148).
+    // And both differ from the noise-free 1/2 c V^2 by the noise's share of the bin (docs/physics.md 5.1).
     EXPECT_GT(std::abs(mean - s.pDiss()), 1e-7);
   }
 }

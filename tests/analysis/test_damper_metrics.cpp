@@ -1,5 +1,5 @@
 // DamperMetrics (paper Eqs. 6-10) against closed forms: a linear spring-dashpot "bed" integrated to steady
-// state, the worked example of physics-reference 5.4, and the pure-mass limit.
+// state, the worked example of docs/physics.md 5.4, and the pure-mass limit.
 #include "analysis/ComplexPower.h"
 #include "analysis/DamperMetrics.h"
 #include "core/Errors.h"
@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          LinearCase{"above resonance (70 Hz, zeta 0.3)", 70.0, 0.3}),
                        ::testing::Values(400, 10000)));
 
-// Test 5: physics-reference 5.4 worked example. 58 steel spheres, r = 5 mm, rho = 7800: m_bed = 0.2369 kg;
+// Test 5: docs/physics.md 5.4 worked example. 58 steel spheres, r = 5 mm, rho = 7800: m_bed = 0.2369 kg;
 // f = 100 Hz, Gamma = 10: X = 0.2485 mm, V = 0.1561 m/s, 1/2 m_bed V^2 = 2.89 mJ; with Re P = 0.5 W,
 // E_diss = 0.796 mJ/rad, 5.0 mJ/cycle, eta* = 0.276.
 TEST(DamperMetrics, WorkedExampleFromPhysicsReference) {

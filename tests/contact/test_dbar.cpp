@@ -1,5 +1,5 @@
-// dbar(e) of the Gonthier law: the exact relation, checked against the physics reference's table and against
-// an independent ODE integration of the impact.
+// dbar(e) of the Gonthier law: the exact relation, checked against the table of docs/physics.md 1.3 and
+// against an independent ODE integration of the impact.
 #include "engine/contact/DbarSolver.h"
 #include "engine/contact/GonthierLaw.h"
 
@@ -12,7 +12,7 @@ namespace pdamp {
 namespace {
 
 TEST(Dbar, MatchesReferenceTable) {
-  // physics-reference 1.3 (60-step bisection, 4 decimals shown there)
+  // docs/physics.md 1.3 (4 decimals shown there)
   const double e[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.98, 0.99};
   const double d[] = {0.9998, 0.9838, 0.9261, 0.8330, 0.7164, 0.5849, 0.4444,
                       0.2985, 0.2244, 0.1498, 0.0750, 0.0300, 0.0150};

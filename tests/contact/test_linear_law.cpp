@@ -25,7 +25,7 @@ BinaryImpactSetup linearImpact(BinaryImpactPair pair, double e, double v, double
   return s;
 }
 
-// Hertz contact time written out from the material constants (physics-reference 2).
+// Hertz contact time written out from the material constants (docs/physics.md 2).
 double hertzTime(BinaryImpactPair pair, double v) {
   const Material a = *builtinMaterial("S235");
   const Material b = pair == BinaryImpactPair::SphereWall ? *builtinMaterial("AL6060") : a;

@@ -1,4 +1,4 @@
-// Impact FEA against the verification ladder of physics-reference 8.7, on coarse meshes (fast).
+// Impact FEA against the verification ladder of docs/physics.md 8.7, on coarse meshes (fast).
 #include "core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "engine/fea/ImpactSimulation.h"
@@ -27,21 +27,21 @@ void expectHealthy(const ImpactResult& r) {
 }
 
 TEST(ImpactFea, HertzContactTimeFormula) {
-  // physics-reference 2: 30.1 us (pp, 1 m/s), 45.7 us (sphere on AL6060 wall, 1 m/s), r = 5 mm.
+  // docs/physics.md 2: 30.1 us (pp, 1 m/s), 45.7 us (sphere on AL6060 wall, 1 m/s), r = 5 mm.
   const ImpactSimulation pp(coarse(FeaMaterialLibrary::s235(), ImpactPartner::SameSphere, 0.25));
   EXPECT_NEAR(pp.hertzContactTime(1.0), 30.1e-6, 0.05e-6);
   EXPECT_NEAR(pp.hertzContactTime(0.1), 47.7e-6, 0.05e-6);
   ImpactSetup w = coarse(FeaMaterialLibrary::s235(), ImpactPartner::ClampedCylinder, 0.25);
   w.partnerMaterial = FeaMaterialLibrary::al6060();
   EXPECT_NEAR(ImpactSimulation(w).hertzContactTime(1.0), 45.7e-6, 0.05e-6);
-  // Sphere at 0.5 m/s on a rigid plane = the pp case at 1 m/s (physics-reference 8.1).
+  // Sphere at 0.5 m/s on a rigid plane = the pp case at 1 m/s (docs/physics.md 8.1).
   EXPECT_NEAR(ImpactSimulation(coarse(FeaMaterialLibrary::s235(), ImpactPartner::RigidPlane, 0.25))
                   .hertzContactTime(0.5),
               pp.hertzContactTime(1.0), 1e-12);
 }
 
 TEST(ImpactFea, ElasticSphereOnRigidPlaneIsHertzian) {
-  // physics-reference 8.7 step 1: r 5 mm at 0.5 m/s on the symmetry plane = pp at 1 m/s:
+  // docs/physics.md 8.7 step 1: r 5 mm at 0.5 m/s on the symmetry plane = pp at 1 m/s:
   // t_c = 30.1 us, F_max = 249 N, e within about 1 % of 1.
   ImpactSetup s = coarse(FeaMaterialLibrary::s235().elasticOnly(), ImpactPartner::RigidPlane);
   s.impactSpeed = 0.5;
@@ -110,7 +110,7 @@ TEST(ImpactFea, NoPlasticityBelowYieldVelocity) {
 
 TEST(ImpactFea, HighSpeedSlopeApproachesMinusOneQuarter) {
   // S235 flat at 230 MPa, rate independent: v_y = 1.76 mm/s, so 0.3-3 m/s is v/v_y = 170-1700, the fully
-  // plastic regime where e ~ v^(-1/4) (physics-reference 7.2; Thornton's asymptote).
+  // plastic regime where e ~ v^(-1/4) (docs/physics.md 7.2; Thornton's asymptote).
   const ImpactSimulation sim(
       coarse(FeaMaterialLibrary::s235().perfectlyPlastic(), ImpactPartner::SameSphere));
   const double v[] = {0.3, 1.0, 3.0};

@@ -117,7 +117,7 @@ TEST(FeaMaterialLibrary, TableOneValues) {
   EXPECT_DOUBLE_EQ(s.rate()->exponent, 0.403);
   EXPECT_DOUBLE_EQ(s.hardening().yieldStress(0.015), 230e6); // yield plateau
   EXPECT_GT(s.hardening().yieldStress(0.1), 300e6);
-  EXPECT_NEAR(s.waveSpeed(), 5991.0, 1.0); // physics-reference 8.4
+  EXPECT_NEAR(s.waveSpeed(), 5991.0, 1.0); // docs/physics.md 8.4
   const J2PerzynaMaterial a = FeaMaterialLibrary::get("al6060");
   EXPECT_DOUBLE_EQ(a.youngsModulus(), 67.7e9);
   EXPECT_DOUBLE_EQ(a.poissonRatio(), 0.33);
@@ -126,7 +126,7 @@ TEST(FeaMaterialLibrary, TableOneValues) {
   EXPECT_DOUBLE_EQ(a.rate()->gamma, 5548.0);
   EXPECT_DOUBLE_EQ(a.rate()->exponent, 1.0);
   EXPECT_NEAR(a.waveSpeed(), 6093.0, 1.0);
-  // Rate factors of physics-reference 7.3.
+  // Rate factors of docs/physics.md 7.3.
   EXPECT_NEAR(s.rateFactor(1e3), 2.61, 0.01);
   EXPECT_NEAR(a.rateFactor(1e4), 2.80, 0.01);
 }

@@ -1,4 +1,4 @@
-// Thornton (1997) e(v) against physics-reference 7.1 and against the energy construction it rests on.
+// Thornton (1997) e(v) against docs/physics.md 7.1 and against the energy construction it rests on.
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "engine/fea/ThorntonModel.h"
 
@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// S235 r 5 mm vs S235 r 5 mm, p_y = 1.6 sigma_y quasi-static (physics-reference 7.1 worked numbers).
+// S235 r 5 mm vs S235 r 5 mm, p_y = 1.6 sigma_y quasi-static (docs/physics.md 7.1 worked numbers).
 ThorntonModel steelPair() {
   const auto s235 = FeaMaterialLibrary::s235();
   return ThorntonModel::forPair(s235, 5e-3, s235, 5e-3, /*rateScaled=*/false);
@@ -76,7 +76,7 @@ TEST(Thornton, ContinuousAtYieldAndQuarterPowerAsymptote) {
 }
 
 TEST(Thornton, RateScalingRaisesYieldVelocity) {
-  // S235 at the contact strain rate v/a ~ 6e3 1/s: beta about 4 (physics-reference 7.3), v_y ~ beta^(5/2).
+  // S235 at the contact strain rate v/a ~ 6e3 1/s: beta about 4 (docs/physics.md 7.3), v_y ~ beta^(5/2).
   const auto s235 = FeaMaterialLibrary::s235();
   const ThorntonModel qs = ThorntonModel::forPair(s235, 5e-3, s235, 5e-3, false);
   const ThorntonModel rs = ThorntonModel::forPair(s235, 5e-3, s235, 5e-3, true);

@@ -1,5 +1,5 @@
 // Global convergence order on the undamped oscillator x'' = -x from exact start values: Gear5 at least 4.5,
-// velocity Verlet 2 +- 0.2 (physics-reference 4.2 measured 5.05 for the 3/16 corrector set).
+// velocity Verlet 2 +- 0.2 (docs/physics.md 4.2: the 3/16 corrector set is of fifth order).
 #include "engine/integrator/Gear5.h"
 #include "engine/integrator/VelocityVerlet.h"
 

@@ -4,7 +4,7 @@
 // the caps shrink with that count (DemSystem::scaleDampingCaps). Without the scaling this run gained 3.2 %
 // of its dissipation at dt = t_c/20 (the random bed 9 %, and pdamp stopped it), with it the energy ledger
 // closes to 2e-6. Asserted: to 1e-3, the truncation level of Gear5 at 20 steps per contact (its restitution
-// error is about 4e-4, physics-reference 4.5); 3 periods, one discarded, about 10 s.
+// error is about 4e-4, docs/physics.md 4.5); 3 periods, one discarded, about 10 s.
 #include "scenarios/ScenarioLoader.h"
 #include "scenarios/Study.h"
 #include "scenarios/StudyRunner.h"
