@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 build=${PDAMP_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPDAMP_BUILD_TESTS=OFF -DPDAMP_BUILD_BENCH=OFF
+scripts/configure.sh run "$build"
 cmake --build "$build" -j "$(nproc)" --target pdamp
 "$build"/pdamp run scenarios/baseline.yaml "$@"

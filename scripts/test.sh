@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 build=${PDAMP_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+scripts/configure.sh test "$build"
 cmake --build "$build" -j "$(nproc)"
-ctest --test-dir "$build" -LE long --output-on-failure -j "$(nproc)"
+ctest --test-dir "$build" -LE long --output-on-failure --no-tests=error -j "$(nproc)"

@@ -46,3 +46,7 @@ endif()
 if(TARGET test_apps_long AND TARGET pdamp)
   add_dependencies(test_apps_long pdamp)
 endif()
+# The README's two commands share one build folder: each must set the options it needs (scripts/configure.sh).
+add_test(NAME Scripts.ConfigureOrderGivesEachJobItsOptions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_configure_order.sh)
+set_tests_properties(Scripts.ConfigureOrderGivesEachJobItsOptions PROPERTIES LABELS scripts)
