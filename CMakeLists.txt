@@ -45,6 +45,7 @@ target_include_directories(pdamp_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_compile_options(pdamp_bullet INTERFACE ${BULLET_CFLAGS_OTHER})
 
 add_subdirectory(core)
+add_subdirectory(results)
 add_subdirectory(geometry)
 add_subdirectory(engine)
 add_subdirectory(containers)

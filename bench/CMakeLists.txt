@@ -2,6 +2,6 @@ file(GLOB PDAMP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benc
 foreach(src ${PDAMP_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE pdamp_scenarios pdamp_analysis pdamp_engine pdamp_warnings)
+  target_link_libraries(${name} PRIVATE pdamp_scenarios pdamp_analysis pdamp_results pdamp_engine pdamp_warnings)
   target_compile_definitions(${name} PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -4,7 +4,7 @@ if(NOT PDAMP_SCENARIO_SOURCES)
 endif()
 add_library(pdamp_scenarios STATIC ${PDAMP_SCENARIO_SOURCES})
 target_include_directories(pdamp_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_scenarios PUBLIC pdamp_engine pdamp_containers pdamp_analysis PRIVATE yaml-cpp pdamp_warnings)
+target_link_libraries(pdamp_scenarios PUBLIC pdamp_engine pdamp_containers pdamp_analysis pdamp_results PRIVATE yaml-cpp pdamp_warnings)
 # MPI is optional: with it `mpirun -np K pdamp run` distributes a study's points over ranks
 # (scenarios/MpiDistributor); without it pdamp refuses to run under mpirun with a clear message.
 find_package(MPI COMPONENTS C QUIET)

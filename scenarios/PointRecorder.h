@@ -4,7 +4,7 @@
 // x = 0 crossings or N times per period. simulatePoint calls it at the window's start, after each measured
 // step and at the end. Without a recorder a point runs its steps between mode snapshots as one fused
 // DemSystem::run; with one it takes single steps, since the recorder reads the particles after each.
-#include "analysis/ResultsFile.h"
+#include "results/ResultsFile.h"
 #include "scenarios/Scenario.h"
 
 #include <functional>

@@ -1,7 +1,8 @@
 #pragma once
-// A finished point as the results file stores it, and the same as bytes (for results that travel from an MPI
-// worker to the one writer).
-#include "analysis/ResultsFile.h"
+// A finished point of a study as the results file stores it. Its byte form (for results that travel from an
+// MPI worker to the one writer) is results/PointBytes.h.
+#include "results/PointBytes.h"
+#include "results/PointRecord.h"
 #include "scenarios/PointSimulation.h"
 #include "scenarios/Study.h"
 
@@ -12,9 +13,5 @@ namespace pdamp {
 // The record of item `item` of `study`, run with the item's scenario `s`.
 PointRecord makePointRecord(const Study& study, const StudyItem& item, const Scenario& s,
                             const PointResult& r);
-
-// Exact round trip: doubles as their bits, strings with their lengths.
-std::string encodePointRecord(const PointRecord& p);
-PointRecord decodePointRecord(const std::string& bytes); // throws std::runtime_error if malformed
 
 } // namespace pdamp

@@ -28,7 +28,7 @@ foreach(dir ${PDAMP_TEST_DIRS})
       set(target test_${name}_long)
     endif()
     add_executable(${target} ${${kind}_sources})
-    target_link_libraries(${target} PRIVATE pdamp_scenarios pdamp_containers pdamp_analysis pdamp_engine pdamp_geometry
+    target_link_libraries(${target} PRIVATE pdamp_scenarios pdamp_containers pdamp_analysis pdamp_results pdamp_engine pdamp_geometry
                                             GTest::gtest_main pdamp_warnings)
     target_compile_definitions(${target} PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  PDAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,9 +1,9 @@
 // `pdamp collide`: one binary impact with the run's own contact code.
 #include "apps/pdamp/Commands.h"
-#include "apps/pdamp/JsonLine.h"
 #include "core/Errors.h"
 #include "engine/particles/MaterialLibrary.h"
 #include "engine/system/BinaryImpact.h"
+#include "results/JsonLine.h"
 
 #include <cstdio>
 #include <cstdlib>

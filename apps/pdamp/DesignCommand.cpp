@@ -1,11 +1,11 @@
 // `pdamp design`: the bouncing-bed design rule (paper Eqs. 18-21) for a scenario's container and bed:
 // relative clearance, optimal stroke, the loss at the optimum and eta* against the stroke.
 #include "analysis/BouncingBed.h"
-#include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
-#include "apps/pdamp/JsonLine.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "results/JsonLine.h"
+#include "results/ResultsReader.h"
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>

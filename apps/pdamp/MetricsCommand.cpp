@@ -2,8 +2,8 @@
 // series recorded outside pdamp (another DEM code run on the same scene, an experiment), computed by the
 // code `pdamp run` uses on its own series, over the scenario's measured window and at its time step.
 #include "apps/pdamp/Commands.h"
-#include "apps/pdamp/JsonLine.h"
 #include "core/Errors.h"
+#include "results/JsonLine.h"
 #include "scenarios/ForceSeries.h"
 #include "scenarios/ScenarioLoader.h"
 

@@ -2,11 +2,10 @@
 // lines of constant stroke and the design rule's X_opt, the motion modes; Figs. 21/23: normal over friction
 // dissipation), drawn by tools/pdamp_plots/maps.py with Debian's matplotlib. This file checks the arguments
 // and the results file first, so that bad input gets pdamp's one-line errors, then runs the script.
-#include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PlotScript.h"
 #include "core/Errors.h"
-
+#include "results/ResultsReader.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -2,14 +2,15 @@
 // once, simulate every point on all cores (or over MPI ranks), save each finished point at once, report. A
 // single point prints the full summary; a study prints progress and a table. Running the same command again
 // resumes a study that was stopped or killed.
-#include "analysis/ResultsFile.h"
-#include "analysis/XdmfWriter.h"
 #include "apps/pdamp/Commands.h"
-#include "apps/pdamp/PointJson.h"
 #include "apps/pdamp/Progress.h"
 #include "apps/pdamp/StopSignal.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "results/PointJson.h"
+#include "results/ResultsReader.h"
+#include "results/ResultsWriter.h"
+#include "results/XdmfWriter.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/MpiDistributor.h"
 #include "scenarios/PointRecorder.h"

@@ -2,10 +2,10 @@
 // (docs/results-file.md), or with --json one JSON object per point, keyed as `pdamp run --json`. A file whose
 // run did not finish is shown with a loud INCOMPLETE line and exit code 4, so scripts never take it for a
 // finished result.
-#include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
-#include "apps/pdamp/PointJson.h"
 #include "core/Errors.h"
+#include "results/PointJson.h"
+#include "results/ResultsReader.h"
 
 #include <algorithm>
 #include <cstdio>

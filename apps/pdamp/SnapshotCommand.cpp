@@ -1,11 +1,10 @@
 // `pdamp snapshot RESULTS.h5`: a velocity picture of one particle snapshot (like the paper's Fig. 1), drawn
 // by tools/pdamp_plots/snapshot.py with Debian's matplotlib. This file checks the results file and the point
 // first, so that bad input gets pdamp's one-line errors, then runs the script.
-#include "analysis/ResultsFile.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PlotScript.h"
 #include "core/Errors.h"
-
+#include "results/ResultsReader.h"
 
 #include <charconv>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // `pdamp design --results`: the simulated bouncing-bed optimum is the highest eta* among the points the
 // classifier calls bouncing bed (or a transition nearest it), not the highest eta* of the map.
-#include "analysis/ResultsFile.h"
+#include "results/ResultsWriter.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 // The study datasets (item_id, case_index, point_index, realisation, case_label) and the container numbers
 // (n_max, kappa, clearance_m, length_m) are written into the files with h5py after the ResultsWriter has
 // closed them, so the test runs against files with and without them whatever the writer records itself.
-#include "analysis/ResultsFile.h"
+#include "results/ResultsWriter.h"
 
 #include <gtest/gtest.h>
 

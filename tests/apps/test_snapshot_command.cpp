@@ -1,8 +1,8 @@
 // `pdamp snapshot`: on a small results file it writes a PNG (signature and size checked), picks the crossing
 // asked for, and bad input (missing file, point out of range, no snapshots, a crossing the file lacks) stops
 // with exit code 2 and a message naming the file and what is allowed.
-#include "analysis/ResultsFile.h"
 #include "geometry/ProceduralMeshes.h"
+#include "results/ResultsWriter.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Studies through the real `pdamp run`: the same results (bit for bit, item by item) on one thread, two
 // threads and two MPI ranks, and a study killed with SIGKILL part-way then run again ends with exactly the
 // results of an uninterrupted run.
-#include "analysis/ResultsFile.h"
+#include "results/ResultsReader.h"
 
 #include <gtest/gtest.h>
 

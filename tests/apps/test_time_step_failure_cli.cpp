@@ -2,7 +2,7 @@
 // stop the run (exit 3, a numerical-error line that names the fix) before anything that reads as a complete
 // result is written. dt = 40 us is about 1.3 contact times of the baseline's binding contact (t_c = 31.9 us
 // at 0.755 m/s); docs/performance.md ("Stability limits") has where each law and integrator stops.
-#include "analysis/ResultsFile.h"
+#include "results/ResultsReader.h"
 
 #include <gtest/gtest.h>
 

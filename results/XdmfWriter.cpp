@@ -1,7 +1,7 @@
-#include "analysis/XdmfWriter.h"
+#include "results/XdmfWriter.h"
 
-#include "analysis/ResultsFile.h"
 #include "core/Errors.h"
+#include "results/ResultsReader.h"
 
 #include <cmath>
 #include <cstdio>

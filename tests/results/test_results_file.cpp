@@ -1,8 +1,10 @@
 // The HDF5 results file (docs/results-file.md): every field survives a round trip bit for bit, time series
 // and snapshots too, a run killed half-way leaves its finished points readable and the file marked
 // incomplete, and files that are missing, not HDF5 or not pdamp's give InputError naming the file.
-#include "analysis/ResultsFile.h"
 #include "core/Errors.h"
+#include "results/ResultsReader.h"
+#include "results/ResultsWriter.h"
+#include "tests/results/ScratchDir.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -23,27 +25,6 @@ namespace pdamp {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A scratch directory for the test's files; removed afterwards.
-class TempDir {
-public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("pdamp-h5-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-  fs::path path_;
-};
 
 // Exact equality of doubles, NaN included (same bits).
 bool same(double a, double b) {
@@ -153,7 +134,7 @@ template <class F> void expectInputError(F call, const std::string& file, const 
 }
 
 TEST(ResultsFile, EveryFieldRoundTripsExactly) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("sub/dir/run.h5"); // parent directories are created
   const ResultsHeader h = testHeader();
   constexpr int kPoints = 5;
@@ -188,7 +169,7 @@ TEST(ResultsFile, EveryFieldRoundTripsExactly) {
 }
 
 TEST(ResultsFile, AFinishedRunWithNoPointsIsComplete) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("empty.h5");
   ResultsWriter(path, testHeader()).finish();
   const ResultsReader r(path);
@@ -197,7 +178,7 @@ TEST(ResultsFile, AFinishedRunWithNoPointsIsComplete) {
 }
 
 TEST(ResultsFile, SeriesAndSnapshotsRoundTripExactly) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("series.h5");
   // Point 0: every column, longer than one chunk; point 2: only t and the force; point 1: none.
   PointSeries full;
@@ -340,7 +321,7 @@ std::vector<double> rawDoubles(hid_t ds) {
 }
 
 TEST(ResultsFile, TheFileHasTheDocumentedLayout) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("layout.h5");
   const ResultsHeader h = testHeader();
   constexpr int kPoints = 3;
@@ -507,7 +488,7 @@ TEST(ResultsFile, TheFileHasTheDocumentedLayout) {
 // while it still holds the file open. The file is readable while the child lives and after its death, as
 // incomplete with exactly the finished points.
 TEST(ResultsFile, AKilledRunLeavesItsFinishedPointsMarkedIncomplete) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("killed.h5");
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
@@ -554,7 +535,7 @@ TEST(ResultsFile, AKilledRunLeavesItsFinishedPointsMarkedIncomplete) {
 }
 
 TEST(ResultsFile, AFailedRunRecordsItsMessageAndIsIncomplete) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("failed.h5");
   {
     ResultsWriter w(path, testHeader());
@@ -569,7 +550,7 @@ TEST(ResultsFile, AFailedRunRecordsItsMessageAndIsIncomplete) {
 }
 
 TEST(ResultsFile, AWriterDestroyedBeforeFinishMarksTheFileFailed) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("unwound.h5");
   try {
     ResultsWriter w(path, testHeader());
@@ -585,13 +566,13 @@ TEST(ResultsFile, AWriterDestroyedBeforeFinishMarksTheFileFailed) {
 }
 
 TEST(ResultsFile, AMissingFileIsAnInputErrorNamingIt) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("no-such-file.h5");
   expectInputError([&] { ResultsReader r(path); }, path, "no such results file");
 }
 
 TEST(ResultsFile, ANonHdf5FileIsAnInputErrorNamingIt) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("results.jsonl");
   std::ofstream(path) << "{\"frequency_hz\":100}\n";
   expectInputError([&] { ResultsReader r(path); }, path, "not an HDF5 file");
@@ -603,7 +584,7 @@ TEST(ResultsFile, ANonHdf5FileIsAnInputErrorNamingIt) {
 // An HDF5 file whose root attribute format is not "pdamp-results": made by changing that string's bytes in a
 // pdamp file (variable-length strings sit in the global heap, which carries no checksum in this format).
 TEST(ResultsFile, AnHdf5FileThatIsNotPdampsIsAnInputError) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("other.h5");
   ResultsWriter(path, testHeader()).finish();
   std::string bytes;
@@ -621,7 +602,7 @@ TEST(ResultsFile, AnHdf5FileThatIsNotPdampsIsAnInputError) {
 // The additions for the pictures and ParaView: gravity at the root, the container surface, and the speed
 // ratios of a snapshot, all optional for readers of older files.
 TEST(ResultsFile, GravityContainerSurfaceAndSpeedRatiosRoundTrip) {
-  TempDir dir;
+  TempDir dir("pdamp-h5-");
   const std::string path = dir.file("surface.h5");
   ResultsHeader h = testHeader();
   h.gravity = Vec3(0.1, -0.2, -9.79);

@@ -2,10 +2,11 @@
 // every heavy-data reference must name a dataset of the HDF5 file, resolved from the XDMF file's folder, with
 // the declared shape and number type; times, grids and attributes must match the snapshots, and the container
 // must sit where the container was at each snapshot's time.
-#include "analysis/ResultsFile.h"
-#include "analysis/XdmfWriter.h"
 #include "core/Errors.h"
 #include "geometry/ProceduralMeshes.h"
+#include "results/ResultsWriter.h"
+#include "results/XdmfWriter.h"
+#include "tests/results/ScratchDir.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -25,26 +26,6 @@ namespace pdamp {
 namespace {
 
 namespace fs = std::filesystem;
-
-class TempDir {
-public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("pdamp-xdmf-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path path() const { return path_; }
-
-private:
-  fs::path path_;
-};
 
 // --- a tiny XML reader: elements, attributes and text; enough for the writer's output ---------------------
 
@@ -286,7 +267,7 @@ std::unique_ptr<Element> readXdmf(const fs::path& path) {
 }
 
 TEST(XdmfWriter, EveryReferenceNamesADatasetOfTheDeclaredShape) {
-  TempDir dir;
+  TempDir dir("pdamp-xdmf-");
   const Written w = writeResults(dir.path());
   const fs::path xdmf = xdmfPathFor(w.results.string());
   EXPECT_EQ(xdmf, dir.path() / "results.xdmf");
@@ -375,7 +356,7 @@ TEST(XdmfWriter, EveryReferenceNamesADatasetOfTheDeclaredShape) {
 }
 
 TEST(XdmfWriter, AnXdmfFileInAnotherFolderNamesTheResultsFileRelativeToIt) {
-  TempDir dir;
+  TempDir dir("pdamp-xdmf-");
   const Written w = writeResults(dir.path());
   fs::create_directories(dir.path() / "views");
   const fs::path xdmf = dir.path() / "views" / "snapshots.xdmf";
@@ -391,7 +372,7 @@ TEST(XdmfWriter, AnXdmfFileInAnotherFolderNamesTheResultsFileRelativeToIt) {
 }
 
 TEST(XdmfWriter, AFileWithoutSnapshotsOrMissingIsAnInputErrorNamingIt) {
-  TempDir dir;
+  TempDir dir("pdamp-xdmf-");
   const std::string bare = (dir.path() / "bare.h5").string();
   {
     ResultsWriter writer(bare, ResultsHeader{});
