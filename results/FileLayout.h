@@ -50,23 +50,18 @@ inline constexpr std::array<SeriesColumn, 8> kSeriesColumns{{
     {"kinetic_energy_J", &PointSeries::kineticEnergy, "J"},
 }};
 
-// The per-particle vectors of a snapshot, /snapshots/<point>/<snapshot>/<name>, (n, 3).
-struct SnapshotVectors {
+// The per-particle arrays of a snapshot, /snapshots/<point>/<snapshot>/<name>: vectors (n, 3), and the
+// optional scalars (n) (radius_m, always present, is handled on its own).
+template <class T> struct SnapshotArray {
   const char* name;
-  std::vector<Vec3> ParticleSnapshot::*member;
+  std::vector<T> ParticleSnapshot::*member;
 };
-inline constexpr std::array<SnapshotVectors, 3> kSnapshotVectors{{
+inline constexpr std::array<SnapshotArray<Vec3>, 3> kSnapshotVectors{{
     {"position_m", &ParticleSnapshot::position},
     {"velocity_m_s", &ParticleSnapshot::velocity},
     {"relative_velocity_m_s", &ParticleSnapshot::relativeVelocity},
 }};
-
-// The optional per-particle scalars (radius_m, always present, is handled on its own).
-struct SnapshotScalars {
-  const char* name;
-  std::vector<double> ParticleSnapshot::*member;
-};
-inline constexpr std::array<SnapshotScalars, 2> kSnapshotScalars{{
+inline constexpr std::array<SnapshotArray<double>, 2> kSnapshotScalars{{
     {"speed_ratio", &ParticleSnapshot::speedRatio},
     {"relative_speed_ratio", &ParticleSnapshot::relativeSpeedRatio},
 }};

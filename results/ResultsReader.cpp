@@ -26,6 +26,28 @@ struct ResultsReader::Impl {
     if (!linkExists(all.get(), name)) return std::nullopt;
     return openGroup(all.get(), name, path);
   }
+  // The whole snapshots of a point: those with the attribute `particles`, written last.
+  std::size_t snapshotCount(std::size_t index) const {
+    const auto g = pointGroup("snapshots", index);
+    if (!g) return 0;
+    std::size_t k = 0;
+    for (;; ++k) {
+      const std::string name = indexName(k);
+      if (!linkExists(g->get(), name)) break;
+      const Hid s = openGroup(g->get(), name, path);
+      if (!getIntAttr(s.get(), "particles", path)) break;
+    }
+    return k;
+  }
+
+  // Snapshot k of point `index`; throws InputError if it is absent or not whole.
+  Hid snapshotGroup(std::size_t index, std::size_t k) const {
+    if (k >= snapshotCount(index))
+      throw InputError(path, 0, "",
+                       "point " + std::to_string(index) + " has no snapshot " + std::to_string(k));
+    const auto point = pointGroup("snapshots", index);
+    return openGroup(point->get(), indexName(k), path);
+  }
 };
 
 ResultsReader::ResultsReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
@@ -120,25 +142,12 @@ PointSeries ResultsReader::series(std::size_t index) const {
 }
 
 std::size_t ResultsReader::snapshotCount(std::size_t index) const {
-  const auto g = impl_->pointGroup("snapshots", index);
-  if (!g) return 0;
-  std::size_t k = 0;
-  for (;; ++k) {
-    const std::string name = indexName(k);
-    if (!linkExists(g->get(), name)) break;
-    const Hid s = openGroup(g->get(), name, impl_->path);
-    if (!getIntAttr(s.get(), "particles", impl_->path)) break;
-  }
-  return k;
+  return impl_->snapshotCount(index);
 }
 
 ParticleSnapshot ResultsReader::snapshot(std::size_t index, std::size_t k) const {
   const Impl& r = *impl_;
-  if (k >= snapshotCount(index))
-    throw InputError(r.path, 0, "",
-                     "point " + std::to_string(index) + " has no snapshot " + std::to_string(k));
-  const auto point = r.pointGroup("snapshots", index);
-  const Hid g = openGroup(point->get(), indexName(k), r.path);
+  const Hid g = r.snapshotGroup(index, k);
   const std::string where = "/snapshots/" + indexName(index) + "/" + indexName(k);
   ParticleSnapshot s;
   s.time = getDoubleAttr(g.get(), "time_s", r.path).value_or(0.0);
@@ -164,11 +173,7 @@ ParticleSnapshot ResultsReader::snapshot(std::size_t index, std::size_t k) const
 
 SnapshotInfo ResultsReader::snapshotInfo(std::size_t index, std::size_t k) const {
   const Impl& r = *impl_;
-  if (k >= snapshotCount(index))
-    throw InputError(r.path, 0, "",
-                     "point " + std::to_string(index) + " has no snapshot " + std::to_string(k));
-  const auto point = r.pointGroup("snapshots", index);
-  const Hid g = openGroup(point->get(), indexName(k), r.path);
+  const Hid g = r.snapshotGroup(index, k);
   SnapshotInfo info;
   info.time = getDoubleAttr(g.get(), "time_s", r.path).value_or(0.0);
   info.particles = static_cast<std::size_t>(getIntAttr(g.get(), "particles", r.path).value_or(0));

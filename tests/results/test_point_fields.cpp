@@ -89,6 +89,13 @@ ResultsHeader header() {
   return h;
 }
 
+// A finished results file of records distinctRecord(0 .. n-1).
+void writeDistinctRecords(const std::string& path, int n) {
+  ResultsWriter w(path, header());
+  for (int k = 0; k < n; ++k) w.appendPoint(distinctRecord(k));
+  w.finish();
+}
+
 // Every byte of PointRecord belongs to a member the table lists, or is padding before the next member's
 // alignment: a member without a row leaves a hole and fails here.
 TEST(PointFields, TheTableListsEveryMemberOfPointRecord) {
@@ -166,11 +173,7 @@ TEST(PointFields, EveryColumnRoundTripsThroughTheFile) {
   TempDir dir("pdamp-fields-");
   const std::string path = dir.file("fields.h5");
   constexpr int kRecords = 3;
-  {
-    ResultsWriter w(path, header());
-    for (int k = 0; k < kRecords; ++k) w.appendPoint(distinctRecord(k));
-    w.finish();
-  }
+  writeDistinctRecords(path, kRecords);
   const std::vector<PointRecord> read = ResultsReader(path).points();
   ASSERT_EQ(read.size(), static_cast<std::size_t>(kRecords));
   for (int k = 0; k < kRecords; ++k) {
@@ -241,11 +244,7 @@ TEST(PointFields, AnOlderFileWithoutTheLaterColumnsReadsWithTheirStandIns) {
   TempDir dir("pdamp-fields-");
   const std::string path = dir.file("older.h5");
   constexpr int kRecords = 2;
-  {
-    ResultsWriter w(path, header());
-    for (int k = 0; k < kRecords; ++k) w.appendPoint(distinctRecord(k));
-    w.finish();
-  }
+  writeDistinctRecords(path, kRecords);
   std::set<std::string> later;
   {
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
