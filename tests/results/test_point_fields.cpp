@@ -8,6 +8,7 @@
 #include "results/PointJson.h"
 #include "results/ResultsReader.h"
 #include "results/ResultsWriter.h"
+#include "tests/results/ResultsTestData.h"
 #include "tests/results/ScratchDir.h"
 
 #include <gtest/gtest.h>
@@ -34,7 +35,7 @@ template <class T> struct MemberType<T PointRecord::*> { using Type = T; };
 
 // Equal bits for numbers (NaN included), equal strings.
 bool sameValue(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  return same(a, b);
 }
 bool sameValue(std::int64_t a, std::int64_t b) {
   return a == b;
