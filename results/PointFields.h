@@ -70,7 +70,7 @@ inline constexpr std::array kPointFields{
     PointField{"wall_s", "s", &PointRecord::wallSeconds, IfAbsent::Damaged, JsonPart::Point},
     PointField{"motion_mode", nullptr, &PointRecord::motionMode, IfAbsent::Damaged, JsonPart::Point},
     PointField{"motion_mode_metrics", nullptr, &PointRecord::motionModeMetrics, IfAbsent::Damaged,
-               JsonPart::Point, nullptr, true},
+               JsonPart::Point, nullptr, true}, // shown as the object it holds
     // Place in the study.
     PointField{"item_id", nullptr, &PointRecord::itemId, IfAbsent::RowIndex, JsonPart::Study},
     PointField{"case_index", nullptr, &PointRecord::caseIndex, IfAbsent::Default, JsonPart::Study},
@@ -79,7 +79,7 @@ inline constexpr std::array kPointFields{
     PointField{"seed", nullptr, &PointRecord::seed, IfAbsent::Damaged, JsonPart::Study},
     PointField{"case_label", nullptr, &PointRecord::caseLabel, IfAbsent::Default, JsonPart::Study},
     PointField{"case_parameters", nullptr, &PointRecord::caseParameters, IfAbsent::Damaged, JsonPart::Study,
-               "case", true},
+               "case", true}, // key "case", shown as the object it holds
     PointField{"eta_star_drift", "1", &PointRecord::etaStarDrift, IfAbsent::Default, JsonPart::Study},
 };
 
