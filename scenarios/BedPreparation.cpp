@@ -1,18 +1,18 @@
 #include "scenarios/BedPreparation.h"
 
 #include "containers/Capacity.h"
-#include "engine/contact/RestitutionModel.h"
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "core/SplitMix.h"
-#include "geometry/LatticeFill.h"
+#include "engine/contact/RestitutionModel.h"
 #include "engine/system/Settler.h"
+#include "geometry/LatticeFill.h"
 #include "scenarios/StateFile.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <string>
 
@@ -213,10 +213,10 @@ std::optional<BedState> compactedRandomBed(const Scenario& s, const ModelSetup& 
   // Tap it: vertical shaking at Gamma = 1.5 and 50 Hz for 0.3 s lets the loose random packing find a denser
   // one (as a real damper is filled: shaken before the lid goes on), then let it calm down.
   const Vec3 up = -region.downSign * Vec3::Unit(region.axis);
-  const double omega = 2.0 * std::numbers::pi * 50.0;
+  const double omega = angularFrequency(50.0);
   const double pourTime = compact.simulatedTime;
-  tapped = shakeBed(compact.state, table, raised, settle,
-                    SineMotion(up, 1.5 * kStandardGravity / (omega * omega), omega), 0.3);
+  tapped =
+      shakeBed(compact.state, table, raised, settle, SineMotion(up, strokeFromGamma(1.5, omega), omega), 0.3);
   BedState bed = shakeBed(tapped, table, raised, rest, SineMotion(), kCalmTime);
   double top = bedTop(bed, region);
   // Press it: a bed standing up to one radius above the rim is pushed down by the lid, lowered by 1 % of the
@@ -306,9 +306,7 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
   const Vec3 gravity = m.settings.gravity; // container frame
   // Filled along the given direction (as a damper filled lying on a side and then mounted), else along
   // gravity; the bed settles under the real gravity afterwards either way.
-  const Vec3 down = s.initialState.fillDirection
-                        ? *s.initialState.fillDirection
-                        : (gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1));
+  const Vec3 down = s.initialState.fillDirection ? *s.initialState.fillDirection : downDirection(gravity);
   PreparedBed bed;
   bed.capacity = capacity(*m.container, m.maxRadius, down);
   if (n > bed.capacity) {

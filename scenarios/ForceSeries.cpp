@@ -1,11 +1,11 @@
 #include "scenarios/ForceSeries.h"
 
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
 namespace pdamp {
@@ -94,8 +94,8 @@ SeriesPointMetrics seriesMetrics(const Scenario& s, const ModelSetup& m, const F
   r.timeStep = chooseTimeStep(s, m, e);
   const double dt = r.timeStep.dt;
   const long n = r.timeStep.stepsPerPeriod;
-  const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
-  r.speedAmplitude = e.amplitude * omega;
+  const double omega = angularFrequency(e.frequencyHz);
+  r.speedAmplitude = speedAmplitude(e.amplitude, omega);
   r.measuredPeriods = s.simulation.periods - s.simulation.discardPeriods;
   // The samples `pdamp run` analyses: after steps d n + 1 ... P n (simulatePoint).
   r.firstStep = n * s.simulation.discardPeriods + 1;

@@ -1,6 +1,7 @@
 #include "scenarios/ModelSetup.h"
 
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "engine/contact/SpeedDependentRestitution.h"
 #include "engine/fea/FeaMaterialLibrary.h"
 #include "scenarios/CorTableFile.h"
@@ -104,7 +105,7 @@ double largestReferenceSpeed(const Scenario& s, double maxRadius) {
   std::vector<ExcitationSpec> points = s.points;
   if (points.empty()) points.push_back(s.excitation);
   for (const auto& e : points)
-    v = std::max(v, referenceImpactSpeed(e.amplitude * 2.0 * std::numbers::pi * e.frequencyHz,
+    v = std::max(v, referenceImpactSpeed(speedAmplitude(e.amplitude, angularFrequency(e.frequencyHz)),
                                          s.gravity.norm(), 2.0 * maxRadius));
   return v;
 }
@@ -254,10 +255,10 @@ double maxDampingFactor(const ModelSetup& m, double vMax) {
 }
 
 TimeStepChoice chooseTimeStep(const Scenario& s, const ModelSetup& m, const ExcitationSpec& e) {
-  const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
   const double period = 1.0 / e.frequencyHz;
   if (s.simulation.dt) return snapTimeStep(*s.simulation.dt, period);
-  const double vRef = referenceImpactSpeed(e.amplitude * omega, s.gravity.norm(), 2.0 * m.maxRadius);
+  const double vRef = referenceImpactSpeed(speedAmplitude(e.amplitude, angularFrequency(e.frequencyHz)),
+                                           s.gravity.norm(), 2.0 * m.maxRadius);
   return autoTimeStep(contactCandidates(s, m), vRef, maxDampingFactor(m, 2.0 * vRef), period,
                       s.simulation.stepsPerContact, m.settings.normalLaw, m.settings.linearReferenceSpeed);
 }

@@ -3,6 +3,7 @@
 #include "analysis/WindowMetrics.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "engine/system/DemSystem.h"
 #include "engine/system/Settler.h"
 #include "scenarios/PointRecorder.h"
@@ -11,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -57,7 +57,7 @@ DemSystem pointSystem(const ModelSetup& m, const BedState& bed, const Excitation
   settings.dt = dt;
   settings.threads = threads;
   // Simulated in the container's axes: a rotated container sees the drive (and gravity) rotated.
-  const SineMotion motion(m.toContainer(e.direction), e.amplitude, 2.0 * std::numbers::pi * e.frequencyHz);
+  const SineMotion motion(m.toContainer(e.direction), e.amplitude, angularFrequency(e.frequencyHz));
   // The bed starts co-moving with the container (which passes x = 0 at its top speed at t = 0), so the
   // discarded periods only have to wash out the packing, not a velocity jump.
   return DemSystem(toParticleSet(bed, motion.position(0.0), motion.velocity(0.0)), m.table, m.walls, motion,
@@ -71,8 +71,8 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   r.frequencyHz = e.frequencyHz;
   r.gamma = e.gamma;
   r.amplitude = e.amplitude;
-  const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
-  r.speedAmplitude = e.amplitude * omega;
+  const double omega = angularFrequency(e.frequencyHz);
+  r.speedAmplitude = speedAmplitude(e.amplitude, omega);
   r.timeStep = chooseTimeStep(s, m, e);
 
   // `auto` threads left unresolved by the caller: one.
@@ -165,7 +165,7 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
   bed0.gravityDirection = settings.gravity.norm() > 0.0 ? Vec3(settings.gravity.normalized()) : Vec3::Zero();
   // The free travel h = kappa L of the design rule (Eq. 21), against which the classifier measures how far
   // the bed's centre of mass swings between the walls.
-  const Vec3 down = bed0.gravityDirection.norm() > 0.0 ? bed0.gravityDirection : Vec3(0, 0, -1);
+  const Vec3 down = downDirection(settings.gravity);
   bed0.freeTravel = std::max(
       0.0, clearanceEstimate(*m.container, static_cast<int>(bed0.radius.size()), m.maxRadius, down, dir)
                .clearance);

@@ -2,6 +2,7 @@
 // A validated scenario: everything one `pdamp run` needs, in SI units, with nothing left to parse.
 // scenarios/ScenarioLoader fills it from YAML; docs/scenario-reference.md lists the keys.
 #include "containers/ContainerSpec.h"
+#include "core/Gravity.h"
 #include "core/Vec3.h"
 #include "engine/contact/FrictionLaws.h"
 #include "engine/contact/NormalLaws.h"
@@ -128,9 +129,5 @@ struct Scenario {
   InitialStateSpec initialState;
   OutputSpec output;
 };
-
-// Standard gravity used to convert between amplitude and Gamma (Gamma = X Omega^2 / g0), whatever the
-// scenario's gravity vector is (zero-g runs still quote Gamma).
-inline constexpr double kStandardGravity = 9.81;
 
 } // namespace pdamp

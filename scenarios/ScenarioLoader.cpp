@@ -2,6 +2,7 @@
 
 #include "containers/Orientation.h"
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -720,9 +720,9 @@ private:
     ExcitationSpec x;
     x.direction = direction;
     x.frequencyHz = hz;
-    const double omega = 2.0 * std::numbers::pi * hz;
-    x.gamma = gamma > 0 ? gamma : amplitude * omega * omega / kStandardGravity;
-    x.amplitude = gamma > 0 ? gamma * kStandardGravity / (omega * omega) : amplitude;
+    const double omega = angularFrequency(hz);
+    x.gamma = gamma > 0 ? gamma : gammaFromStroke(amplitude, omega);
+    x.amplitude = gamma > 0 ? strokeFromGamma(gamma, omega) : amplitude;
     return x;
   }
 
@@ -859,14 +859,14 @@ private:
     if (gamma && amplitude) fail(e.line, e.key, "gamma and amplitude_m are both given; give exactly one");
     if (!gamma && !amplitude)
       fail(e.line, e.key, "needs exactly one of gamma (> 0) or amplitude_m (> 0) [m]; neither is given");
-    const double omega = 2.0 * std::numbers::pi * x.frequencyHz;
+    const double omega = angularFrequency(x.frequencyHz);
     // Gamma = X Omega^2 / g0 with standard gravity, whatever the scenario's gravity vector (see Scenario.h).
     if (gamma) {
       x.gamma = number(*gamma, "a number > 0", [](double v) { return v > 0; });
-      x.amplitude = x.gamma * kStandardGravity / (omega * omega);
+      x.amplitude = strokeFromGamma(x.gamma, omega);
     } else {
       x.amplitude = number(*amplitude, "a number > 0 [m]", [](double v) { return v > 0; });
-      x.gamma = x.amplitude * omega * omega / kStandardGravity;
+      x.gamma = gammaFromStroke(x.amplitude, omega);
     }
     return x;
   }
@@ -894,8 +894,8 @@ private:
                "); set discard_periods explicitly");
     }
     if (auto i = find(e, "integrator")) {
-      s.integrator =
-          choice(*i, {"gear5", "verlet"}) == "gear5" ? IntegratorChoice::Gear5 : IntegratorChoice::VelocityVerlet;
+      s.integrator = choice(*i, {"gear5", "verlet"}) == "gear5" ? IntegratorChoice::Gear5
+                                                                : IntegratorChoice::VelocityVerlet;
     }
     if (auto c = find(e, "container_path"))
       s.liggghtsWiggle = choice(*c, {"exact", "liggghts-wiggle"}) == "liggghts-wiggle";

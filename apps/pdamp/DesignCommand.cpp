@@ -6,6 +6,7 @@
 #include "apps/pdamp/JsonLine.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>
@@ -132,7 +133,7 @@ struct StrokeRow {
 };
 
 StrokeRow strokeRow(double stroke, const BouncingBedDesign& d, double bedMass) {
-  StrokeRow r{stroke, stroke / d.xOpt, stroke * d.omega * d.omega / kStandardGravity, {}, {}};
+  StrokeRow r{stroke, stroke / d.xOpt, gammaFromStroke(stroke, d.omega), {}, {}};
   r.etaStar = bouncingBedEtaStar(stroke, d.clearance);
   r.eCycle = bouncingBedEnergyPerCycle(stroke, d.frequencyHz, d.clearance, bedMass);
   return r;
@@ -155,7 +156,7 @@ int designCommand(const std::vector<std::string>& args) {
   const auto container = makeContainer(s.container, s.sourceFile);
   // Directions in the container's axes (a rotated container sees gravity and the drive rotated).
   const Vec3 gravity = s.container.orientation.transpose() * s.gravity;
-  const Vec3 down = gravity.norm() > 0.0 ? Vec3(gravity.normalized()) : Vec3(0, 0, -1);
+  const Vec3 down = downDirection(gravity);
   const Vec3 drive = s.container.orientation.transpose() * s.excitation.direction;
   int axis = 0;
   drive.cwiseAbs().maxCoeff(&axis);

@@ -1,12 +1,12 @@
 #include "apps/pdamp/LiggghtsDeck.h"
 
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "scenarios/PointSimulation.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <numbers>
 
 namespace pdamp {
 
@@ -74,7 +74,7 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
   const long n = d.timeStep.stepsPerPeriod;
   d.totalSteps = n * s.simulation.periods;
   d.recordFromStep = n * s.simulation.discardPeriods;
-  const double omega = 2.0 * std::numbers::pi * e.frequencyHz;
+  const double omega = angularFrequency(e.frequencyHz);
   const Vec3 dir = m.toContainer(e.direction).normalized(); // pdamp simulates in the container's axes
   // LIGGGHTS sets the mesh's velocity in each step's move, not at a run's set-up, so the first force
   // evaluation of a run sees the walls at rest under a bed moving at V: at 40 Hz, Gamma 1 that is -23 N
@@ -101,7 +101,7 @@ LiggghtsDeck liggghtsDeck(const Scenario& s, const ModelSetup& m, const BedState
                   "container path: LIGGGHTS's wiggle advances the mesh by V cos(Omega t) dt per step, which "
                   "drifts from pdamp's X sin(Omega t) by up to V dt = %.3g m; set "
                   "simulation.container_path: liggghts-wiggle for the same path",
-                  e.amplitude * omega * d.timeStep.dt);
+                  speedAmplitude(e.amplitude, omega) * d.timeStep.dt);
     d.notes.push_back(note);
   }
 

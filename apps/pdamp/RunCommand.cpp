@@ -10,6 +10,7 @@
 #include "apps/pdamp/StopSignal.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "scenarios/BedPreparation.h"
 #include "scenarios/MpiDistributor.h"
 #include "scenarios/PointRecorder.h"
@@ -181,8 +182,7 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
   std::fprintf(say, "  bed: %zu spheres, m_bed = %.4g kg\n", bed.state.size(), model.bedMass);
   for (const auto& d : bed.description) std::fprintf(say, "  %s\n", d.c_str());
   for (const auto& c : model.choices) std::fprintf(say, "  %s\n", c.c_str());
-  const Vec3 down =
-      model.settings.gravity.norm() > 0 ? Vec3(model.settings.gravity.normalized()) : Vec3(0, 0, -1);
+  const Vec3 down = downDirection(model.settings.gravity);
   const int nMax = bed.capacity > 0 ? bed.capacity : capacity(*model.container, model.maxRadius, down);
   const ClearanceEstimate fill = clearanceEstimate(*model.container, static_cast<int>(bed.state.size()), nMax,
                                                    model.toContainer(s.excitation.direction));
@@ -193,9 +193,9 @@ int simulateAndReport(const RunOptions& o, const Scenario& s, std::FILE* say, Re
   std::fprintf(say,
                "  excitation: f = %.4g Hz, Gamma = %.4g, X = %.4g mm, V = %.4g m/s along [%.3g, %.3g, %.3g]; "
                "%d periods, first %d discarded\n",
-               e.frequencyHz, e.gamma, 1e3 * e.amplitude, e.amplitude * 2 * 3.141592653589793 * e.frequencyHz,
-               e.direction.x(), e.direction.y(), e.direction.z(), s.simulation.periods,
-               s.simulation.discardPeriods);
+               e.frequencyHz, e.gamma, 1e3 * e.amplitude,
+               speedAmplitude(e.amplitude, angularFrequency(e.frequencyHz)), e.direction.x(), e.direction.y(),
+               e.direction.z(), s.simulation.periods, s.simulation.discardPeriods);
   std::fflush(say);
 
   // Snapshots go to the file in batches while the point runs, so a long run never holds them all.
@@ -379,8 +379,7 @@ int runStudy(const RunOptions& o, const Study& study, std::FILE* say, const std:
   for (std::size_t c = 0; c < study.cases.size(); ++c) {
     const Scenario& cs = study.cases[c].scenario;
     const auto model = runner.model(static_cast<int>(c));
-    const Vec3 down =
-        model->settings.gravity.norm() > 0 ? Vec3(model->settings.gravity.normalized()) : Vec3(0, 0, -1);
+    const Vec3 down = downDirection(model->settings.gravity);
     int n = 0;
     for (const auto& g : cs.particles) n += g.count;
     containers.push_back({clearanceEstimate(*model->container, n, model->maxRadius, down,

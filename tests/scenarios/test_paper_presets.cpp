@@ -6,6 +6,7 @@
 // entry (and its line in scenarios/README.md).
 #include "containers/Capacity.h"
 #include "core/Errors.h"
+#include "core/Gravity.h"
 #include "scenarios/ModelSetup.h"
 #include "scenarios/Study.h"
 
@@ -121,9 +122,7 @@ TEST_P(PaperPresets, LoadsAndExpandsAsExpected) {
   for (const pdamp::StudyCase& c : study.cases) {
     if (!c.scenario.initialState.file.empty()) continue; // a bed from a file is not filled
     const pdamp::ModelSetup m = pdamp::makeModelSetup(c.scenario);
-    const pdamp::Vec3 g = m.settings.gravity;
-    const pdamp::Vec3 down = g.norm() > 0.0 ? pdamp::Vec3(g.normalized()) : pdamp::Vec3(0, 0, -1);
-    const int nMax = pdamp::capacity(*m.container, m.maxRadius, down);
+    const int nMax = pdamp::capacity(*m.container, m.maxRadius, pdamp::downDirection(m.settings.gravity));
     int n = 0;
     for (const auto& group : c.scenario.particles) n += group.count;
     if (n > nMax) {
