@@ -11,11 +11,15 @@ ContainerWalls Container::walls(WallMode mode) const {
   if (mode == WallMode::Mesh && shape() != "mesh") {
     return ContainerWalls::mesh(std::make_shared<const TriangleMesh>(surface()), surfaceTopology());
   }
-  if (mode == WallMode::Analytic && shape() == "mesh")
-    throw InputError(
-        "container.walls: analytic walls exist only for the primitive shapes box and cylinder; a "
-        "mesh container uses its mesh (walls: mesh or auto)");
+  if (const std::string why = wallModeRefusal(shape(), mode); !why.empty())
+    throw InputError("container.walls: " + why);
   return naturalWalls();
+}
+
+std::string wallModeRefusal(const std::string& shape, WallMode mode) {
+  if (mode == WallMode::Analytic && shape == "mesh")
+    return "a mesh container has no analytic walls; allowed here: auto, mesh";
+  return "";
 }
 
 void fillAxisFor(const Vec3& down, int& axis, double& downSign) {

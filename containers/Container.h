@@ -54,6 +54,10 @@ public:
   ContainerWalls walls(WallMode mode) const;
 };
 
+// Why walls `mode` cannot serve a container of `shape` ("" when they can): a mesh has no analytic walls. The
+// scenario loader reports it at the key's line, Container::walls for containers specified in code.
+std::string wallModeRefusal(const std::string& shape, WallMode mode);
+
 // Builds the container of a scenario's `container` keys (file: the scenario, for error messages).
 std::unique_ptr<Container> makeContainer(const ContainerSpec& spec, const std::string& file = "");
 
