@@ -1,4 +1,6 @@
-file(GLOB PDAMP_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The loader reads the scenario YAML section by section (loader/Sections.h).
+file(GLOB PDAMP_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 if(NOT PDAMP_SCENARIO_SOURCES)
   return() # nothing to build yet
 endif()
