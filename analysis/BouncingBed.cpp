@@ -1,6 +1,7 @@
 #include "analysis/BouncingBed.h"
 
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 
 #include <cmath>
 #include <numbers>
@@ -10,7 +11,6 @@ namespace pdamp {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kG0 = 9.81; // standard gravity for Gamma, as the scenarios' kStandardGravity
 
 void requirePositive(double value, const char* what) {
   if (!(std::isfinite(value) && value > 0.0)) {
@@ -66,9 +66,9 @@ BouncingBedDesign designBouncingBed(const BouncingBedInput& in, double frequency
   d.clearance = d.kappa * in.length;
   d.xOpt = optimalStroke(d.clearance);
   d.frequencyHz = frequencyHz;
-  d.omega = 2.0 * kPi * frequencyHz;
-  d.vOpt = d.xOpt * d.omega;
-  d.gammaOpt = d.xOpt * d.omega * d.omega / kG0;
+  d.omega = angularFrequency(frequencyHz);
+  d.vOpt = speedAmplitude(d.xOpt, d.omega);
+  d.gammaOpt = gammaFromStroke(d.xOpt, d.omega);
   d.eCycleMax = 4.0 * in.bedMass * d.vOpt * d.vOpt; // paper Eq. (19)
   d.pDissMax = d.eCycleMax * frequencyHz;
   d.etaStarMax = 4.0 / kPi; // (1 - cos pi)^2 / pi
@@ -108,7 +108,7 @@ std::optional<double> bouncingBedEnergyPerCycle(double stroke, double frequencyH
   requirePositive(bedMass, "bed mass");
   const std::optional<double> phi = impactPhase(stroke, clearance);
   if (!phi) return std::nullopt;
-  const double v = stroke * 2.0 * kPi * frequencyHz;
+  const double v = speedAmplitude(stroke, angularFrequency(frequencyHz));
   const double k = oneMinusCos(*phi);
   return bedMass * v * v * k * k; // Eq. (20) with E_max = 4 m_bed (X Omega)^2 at the actual speed
 }
