@@ -46,6 +46,7 @@ StudyRunner::StudyRunner(const Study& study, RunnerOptions options)
     : study_(study), options_(options), cache_(std::make_unique<Cache>()) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   threads_ = options_.threads > 0 ? options_.threads : static_cast<int>(cores);
+  cores_ = options_.cores > 0 ? options_.cores : static_cast<int>(cores);
 }
 
 StudyRunner::~StudyRunner() = default;
@@ -78,7 +79,7 @@ PointResult StudyRunner::runOne(const StudyItem& item) {
 }
 
 int StudyRunner::run(const std::vector<char>& done,
-                     const std::function<void(const FinishedItem&)>& onFinished) {
+                     const std::function<void(const FinishedItem&)>& onFinished, PointRecorder* recorder) {
   std::vector<const StudyItem*> todo;
   for (const StudyItem& item : study_.items)
     if (done.empty() || !done[static_cast<std::size_t>(item.id)]) todo.push_back(&item);
@@ -89,7 +90,6 @@ int StudyRunner::run(const std::vector<char>& done,
   std::exception_ptr error;
   // Points running at once share the cores: with simulation.threads `auto` a point takes what is left.
   const int concurrent = std::max(1, std::min(threads_, static_cast<int>(todo.size())));
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto worker = [&] {
     while (!failed && !(options_.stop && options_.stop->load())) {
       const std::size_t k = next.fetch_add(1);
@@ -97,10 +97,10 @@ int StudyRunner::run(const std::vector<char>& done,
       const StudyItem& item = *todo[k];
       try {
         Scenario s = itemScenario(study_, item);
-        s.simulation.threads = pointThreads(s, cores, concurrent);
+        s.simulation.threads = pointThreads(s, cores_, concurrent);
         const std::shared_ptr<const ModelSetup> m = model(item.caseIndex);
         const std::shared_ptr<const PreparedBed> b = bed(item.caseIndex, item.realisation);
-        const PointResult r = simulatePoint(s, *m, b->state, s.excitation);
+        const PointResult r = simulatePoint(s, *m, b->state, s.excitation, recorder);
         std::lock_guard<std::mutex> lock(reportMutex);
         if (failed) return;
         onFinished(FinishedItem{item, s, *m, *b, r});

@@ -19,7 +19,10 @@
 namespace pdamp {
 
 struct RunnerOptions {
-  int threads = 0;                         // 0: every core
+  int threads = 0; // points running at once; 0: every core
+  // The cores those points share (simulation.threads `auto` takes each point's part); 0: every core. A
+  // one-point study gives its point the cores asked for (`pdamp run --threads`).
+  int cores = 0;
   const std::atomic<bool>* stop = nullptr; // when set, no new item starts (running ones finish)
 };
 
@@ -42,12 +45,15 @@ public:
   // Runs every item whose id is not marked in `done` (done.size() == items, or empty for none). onFinished
   // is called for each finished item, never concurrently; an exception from a point (or from onFinished)
   // stops the pool and is rethrown here after running items have finished. Returns how many items ran.
-  int run(const std::vector<char>& done, const std::function<void(const FinishedItem&)>& onFinished);
+  // `recorder`, for a study of one point, records that point's output (scenario key `output`).
+  int run(const std::vector<char>& done, const std::function<void(const FinishedItem&)>& onFinished,
+          PointRecorder* recorder = nullptr);
 
   // Runs one item on the calling thread (an MPI worker's unit of work).
   PointResult runOne(const StudyItem& item);
 
   int threads() const { return threads_; }
+  int cores() const { return cores_; }
   // The bed prepared for a case and realisation (prepared now if needed), e.g. for --export-state.
   std::shared_ptr<const PreparedBed> bed(int caseIndex, int realisation);
   std::shared_ptr<const ModelSetup> model(int caseIndex);
@@ -57,6 +63,7 @@ private:
   const Study& study_;
   RunnerOptions options_;
   int threads_ = 1;
+  int cores_ = 1;
   std::unique_ptr<Cache> cache_;
 };
 
