@@ -1,3 +1,5 @@
+// The loader's top level: the text parsed, the --set overrides applied to the tree, the scenario's top-level
+// keys walked (each section is read in scenarios/loader/), and the tree written back as the record.
 #include "scenarios/ScenarioLoader.h"
 
 #include "core/Errors.h"

@@ -10,28 +10,8 @@
 namespace pdamp::loader {
 namespace {
 
-ExcitationSpec excitation(const YamlReader& in, const Entry& e, const Vec3& direction) {
-  ExcitationSpec x;
-  x.direction = direction;
-  x.frequencyHz =
-      in.number(in.require(e, "frequency_hz"), "a number > 0 [Hz]", [](double v) { return v > 0; });
-  const std::optional<Entry> gamma = in.find(e, "gamma");
-  const std::optional<Entry> amplitude = in.find(e, "amplitude_m");
-  if (gamma && amplitude) in.fail(e.line, e.key, "gamma and amplitude_m are both given; give exactly one");
-  if (!gamma && !amplitude)
-    in.fail(e.line, e.key, "needs exactly one of gamma (> 0) or amplitude_m (> 0) [m]; neither is given");
-  const double omega = angularFrequency(x.frequencyHz);
-  // Gamma = X Omega^2 / g0 with standard gravity, whatever the scenario's gravity vector (see Scenario.h).
-  if (gamma) {
-    x.gamma = in.number(*gamma, "a number > 0", [](double v) { return v > 0; });
-    x.amplitude = strokeFromGamma(x.gamma, omega);
-  } else {
-    x.amplitude = in.number(*amplitude, "a number > 0 [m]", [](double v) { return v > 0; });
-    x.gamma = gammaFromStroke(x.amplitude, omega);
-  }
-  return x;
-}
-
+// One point at `hz` given by exactly one of gamma and amplitude (the other 0): the other follows from
+// Gamma = X Omega^2 / g0 with standard gravity, whatever the scenario's gravity vector (core/Gravity.h).
 ExcitationSpec excitationPoint(const Vec3& direction, double hz, double gamma, double amplitude) {
   ExcitationSpec x;
   x.direction = direction;
@@ -40,6 +20,22 @@ ExcitationSpec excitationPoint(const Vec3& direction, double hz, double gamma, d
   x.gamma = gamma > 0 ? gamma : gammaFromStroke(amplitude, omega);
   x.amplitude = gamma > 0 ? strokeFromGamma(gamma, omega) : amplitude;
   return x;
+}
+
+// One point written out: {frequency_hz, gamma | amplitude_m}.
+ExcitationSpec excitation(const YamlReader& in, const Entry& e, const Vec3& direction) {
+  const double hz =
+      in.number(in.require(e, "frequency_hz"), "a number > 0 [Hz]", [](double v) { return v > 0; });
+  const std::optional<Entry> gamma = in.find(e, "gamma");
+  const std::optional<Entry> amplitude = in.find(e, "amplitude_m");
+  if (gamma && amplitude) in.fail(e.line, e.key, "gamma and amplitude_m are both given; give exactly one");
+  if (!gamma && !amplitude)
+    in.fail(e.line, e.key, "needs exactly one of gamma (> 0) or amplitude_m (> 0) [m]; neither is given");
+  if (gamma)
+    return excitationPoint(direction, hz, in.number(*gamma, "a number > 0", [](double v) { return v > 0; }),
+                           0.0);
+  return excitationPoint(direction, hz, 0.0,
+                         in.number(*amplitude, "a number > 0 [m]", [](double v) { return v > 0; }));
 }
 
 // A grid axis: {from, to, count, spacing: log | linear} or an explicit list of values.
