@@ -1,13 +1,13 @@
 #include "results/XdmfWriter.h"
 
 #include "core/Errors.h"
+#include "core/Harmonic.h"
 #include "results/ResultsReader.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
 namespace pdamp {
@@ -160,7 +160,7 @@ std::size_t writeXdmf(const std::string& resultsPath, const std::string& xdmfPat
     const std::size_t count = r.snapshotCount(i);
     if (count == 0) continue;
     const PointRecord& p = points[i];
-    const double omega = 2.0 * std::numbers::pi * p.frequencyHz;
+    const double omega = angularFrequency(p.frequencyHz);
     o << "    <Grid Name=\"point_" << index4(i)
       << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t k = 0; k < count; ++k) {
