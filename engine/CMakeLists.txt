@@ -10,6 +10,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 # The threaded step must give the serial step's numbers bit for bit. With FMA contraction the compiler may
 # fuse a contact's force into the serial loop's sum but not into the parallel loop's slot, rounding them
-# differently; so the step loop is compiled without contraction (the contact loop is bound by sqrt,
-# division and tanh, not by the few multiply-adds fused).
-set_source_files_properties(system/DemSystem.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# differently; so every file of the step's contact and sum arithmetic is compiled without contraction (the
+# contact loop is bound by sqrt, division and tanh, not by the few multiply-adds fused). The law headers
+# (contact/*.h) are compiled as part of these files.
+set_source_files_properties(system/DemSystem.cpp system/PairForces.cpp system/PairSegments.cpp
+                            system/WallForces.cpp system/EnergyState.cpp system/StepGuards.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -14,19 +14,23 @@ struct BoxWalls {
 
   static constexpr int kWallCount = 6; // index 2a: wall at -half[a]; 2a+1: wall at +half[a]
 
+  // The overlaps (> 0 in contact) of a sphere with the two walls across axis a: the one at -half[a] in
+  // `lower`, the one at +half[a] in `upper`. p: the sphere centre's coordinate a in the container frame,
+  // r its radius; for one sphere (double) or a register's width of them (lanes::Real), with one formula.
+  template <class T> void axisOverlaps(int a, const T& p, const T& r, T& lower, T& upper) const {
+    const T q = p - centre[a];
+    lower = r - (q + half[a]);
+    upper = r - (half[a] - q);
+  }
   // Overlap of a sphere (centre p in the container frame, radius r) with wall w; > 0 in contact.
   double overlap(int w, const Vec3& p, double r) const {
-    const int axis = w / 2;
-    const double q = p[axis] - centre[axis];
-    return (w % 2 == 0) ? r - (q + half[axis]) : r - (half[axis] - q);
+    double lower, upper;
+    axisOverlaps(w / 2, p[w / 2], r, lower, upper);
+    return (w % 2 == 0) ? lower : upper;
   }
-  // All six overlaps at once, branch-free, with exactly the arithmetic of overlap().
+  // All six overlaps at once, branch-free.
   void overlaps(const Vec3& p, double r, double (&out)[kWallCount]) const {
-    for (int a = 0; a < 3; ++a) {
-      const double q = p[a] - centre[a];
-      out[2 * a] = r - (q + half[a]);
-      out[2 * a + 1] = r - (half[a] - q);
-    }
+    for (int a = 0; a < 3; ++a) axisOverlaps(a, p[a], r, out[2 * a], out[2 * a + 1]);
   }
   // Unit normal pointing from wall w into the box (towards the sphere). Read from a table: writing one
   // component into a zeroed vector and reading the vector back stalls the load on the partial store, which

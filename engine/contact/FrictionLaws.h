@@ -1,8 +1,7 @@
 #pragma once
 // Tangential contact laws. Both return the force on body i (the one whose contact-point velocity relative to
 // j is v_t) and add the power they dissipate.
-#include "core/FastMath.h"
-#include "core/Vec3.h"
+#include "engine/contact/LawArithmetic.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,32 +16,58 @@ constexpr bool hasSpring(FrictionModel f) {
   return f == FrictionModel::Sticking || f == FrictionModel::History;
 }
 
+// The run's friction constants, as the laws read them.
+struct FrictionConstants {
+  double mu = 0.1;
+  double tau = 1000.0; // tanh regularisation [s/m]
+  double dt = 1e-6;    // the springs grow by v_t dt
+};
+
 // Regularised sliding friction, paper Eq. (15): F_R = -mu |F_N| t tanh(tau |v_t|).
 // Near v_t = 0 it acts as a viscous damper c = mu F_N tau on the tangential mass m_t = 2/7 m*; an explicit
-// scheme is stable only for c dt / m_t below about 0.16 (Gear, physics-reference 3.2), so tau is capped at
+// scheme is stable only for c dt / m_t below about 0.16 (Gear, docs/physics.md 3.2), so tau is capped at
 // kFrictionStability m_t / (mu F_N dt). The cap only acts in the slow-slip regime of hard contacts; it tends
 // to the paper's law as dt -> 0.
 inline constexpr double kFrictionStability = 0.1;
 
-// capLimit = kFrictionStability m_t / dt, computed once per contact loop.
-inline Vec3 slidingFriction(const Vec3& vt, double fn, double mu, double tau, double capLimit,
-                            double& power) {
-  const double speed2 = vt.squaredNorm();
-  if (speed2 < 1e-28 || fn <= 0.0 || mu <= 0.0) return Vec3::Zero();
-  const double speed = std::sqrt(speed2);
-  const double muFn = mu * fn;
-  const double tauEff = tau * muFn > capLimit ? capLimit / muFn : tau; // tau mu F_N may not exceed capLimit
-  const double magnitude = muFn * fastTanh(tauEff * speed);
-  power += magnitude * speed;
-  return (-magnitude / speed) * vt;
+// A tangential law's force on body i and the power it adds, for one contact or a register's width of them.
+template <class T> struct TangentialForce {
+  law::VecOf<T> force;
+  T power;
+};
+
+// The sliding law for one contact (T = double) or a register's width of them (lanes::Real). capLimit =
+// kFrictionStability m_t / dt, per contact. No slip (|v_t|^2 < 1e-28) or no load (F_N <= 0): no force, no
+// power. mu > 0: the callers skip the law for mu = 0.
+template <class T>
+[[gnu::always_inline]] inline TangentialForce<T> slidingLaw(const law::VecOf<T>& vt, const T& fn, double mu,
+                                                            double tau, const T& capLimit) {
+  const T speed2 = law::squaredNorm(vt);
+  const law::MaskOf<T> none = law::either(speed2 < 1e-28, fn <= 0.0);
+  const T speed = law::sqrt(speed2);
+  const T muFn = mu * fn;
+  // tau mu F_N may not exceed capLimit
+  const T tauEff = law::select(tau * muFn > capLimit, capLimit / muFn, law::splat<T>(tau));
+  const T magnitude = muFn * law::tanh(tauEff * speed);
+  const T scale = -magnitude / speed;
+  return {law::select(none, law::zeroVec(vt), scale * vt), law::select(none, T{}, magnitude * speed)};
 }
 
-// Sticking friction: tangential spring with Coulomb cap (Cundall & Strack 1979; physics-reference 3.3).
+// One contact; adds the dissipated power.
+inline Vec3 slidingFriction(const Vec3& vt, double fn, double mu, double tau, double capLimit,
+                            double& power) {
+  if (mu <= 0.0) return Vec3::Zero();
+  const TangentialForce<double> f = slidingLaw(vt, fn, mu, tau, capLimit);
+  power += f.power;
+  return f.force;
+}
+
+// Sticking friction: tangential spring with Coulomb cap (Cundall & Strack 1979; docs/physics.md 3.3).
 // xi is the contact's spring elongation (history), rotated into the current tangent plane each step.
 // k_t = 8 G* sqrt(R* d) (Mindlin), damping c_t = 2 zeta sqrt(m_t k_t).
 // The power a spring law adds is the work against the relative motion, -F_t . v_t; what the spring holds,
-// 1/2 k_t |xi|^2, is stored energy (DemSystem::energyState), and the ledger takes its change over a window
-// from the friction work (EnergyLedger.h). Tracking it step by step instead cost 5 % of a step.
+// 1/2 k_t |xi|^2, is stored energy (engine/system/EnergyState.cpp), and the ledger takes its change over a
+// window from the friction work (EnergyLedger.h). Tracking it step by step instead cost 5 % of a step.
 struct SpringState {
   Vec3 xi = Vec3::Zero();
 };

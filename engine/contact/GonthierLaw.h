@@ -2,40 +2,51 @@
 // Normal contact force of paper Eq. (12)-(14): Hertz stiffness with Gonthier's hysteresis damping,
 //   F_N = k d^(3/2) [1 + (dbar/e) d_dot / d_dot_a],   k = 4/3 E* sqrt(R*),
 // where d_dot_a is the approach speed at first touch (the paper prints d_a, but calls it the initial
-// penetration velocity; physics-reference 1.2). The contact stores c = (dbar/e)/d_dot_a once, at creation.
-#include <cmath>
+// penetration velocity; docs/physics.md 1.2). The contact stores c = (dbar/e)/d_dot_a once, at creation.
+#include "engine/contact/LawArithmetic.h"
 
 namespace pdamp {
 
-struct NormalForce {
-  double force;           // along the normal that pushes the bodies apart (Gonthier: >= 0)
-  double dissipatedPower; // (F_N - F_el) d_dot >= 0
-  double elasticForce;    // k d^(3/2), for the stored energy 2/5 F_el d
+// One evaluation of a normal law, for one contact (T = double) or a register's width of them (lanes::Real).
+template <class T> struct BasicNormalForce {
+  T force;               // along the normal that pushes the bodies apart (Gonthier: >= 0)
+  T dissipatedPower;     // (F_N - F_el) d_dot >= 0
+  T elasticForce;        // k d^(3/2), for the stored energy 2/5 F_el d
+  law::MaskOf<T> capped; // Gonthier: the damping was capped (kDampingStability); the other laws: false
 };
+using NormalForce = BasicNormalForce<double>;
 
 // Approach speeds below this floor are raised to it when a contact is created: a contact born at nearly
-// zero speed (a resting bed) would otherwise get an unbounded damping coefficient (physics-reference 1.6).
+// zero speed (a resting bed) would otherwise get an unbounded damping coefficient (docs/physics.md 1.6).
 inline constexpr double kApproachSpeedFloor = 1e-3; // m/s
 
 // The law's viscous coefficient c = F_el (dbar/e)/d_dot_a grows without bound for a contact born slowly and
 // loaded hard later (a resting bed that is then struck); an explicit step is stable only for c dt / m* below
-// about 0.16 (physics-reference 4.5). maxDamping = kDampingStability m*/dt caps c there; an impact that
+// about 0.16 (docs/physics.md 4.5). maxDamping = kDampingStability m*/dt caps c there; an impact that
 // starts at its own approach speed never reaches the cap at the auto time step.
 inline constexpr double kDampingStability = 0.1;
 
+template <class T>
+[[gnu::always_inline]] inline BasicNormalForce<T> gonthierLaw(const T& k, const T& overlap,
+                                                              const T& overlapRate, const T& dampingPerSpeed,
+                                                              const T& maxDamping) {
+  const T elastic = k * overlap * law::sqrt(overlap);
+  T c = elastic * dampingPerSpeed;
+  const law::MaskOf<T> capped = c > maxDamping;
+  c = law::select(capped, maxDamping, c);
+  T f = elastic + c * overlapRate;
+  // In a dense bed a contact can be pulled apart faster than d_dot_a e/dbar; the law would then turn
+  // tensile. Clamp to zero (docs/physics.md 1.6); the dissipated power stays >= 0.
+  f = law::select(f < 0.0, T{}, f);
+  return {f, (f - elastic) * overlapRate, elastic, capped};
+}
+
+// One contact; counts a capped damping in `caps`.
 inline NormalForce gonthierForce(double k, double overlap, double overlapRate, double dampingPerSpeed,
                                  double maxDamping, long& caps) {
-  const double elastic = k * overlap * std::sqrt(overlap);
-  double c = elastic * dampingPerSpeed;
-  if (c > maxDamping) {
-    c = maxDamping;
-    ++caps;
-  }
-  double f = elastic + c * overlapRate;
-  // In a dense bed a contact can be pulled apart faster than d_dot_a e/dbar; the law would then turn
-  // tensile. Clamp to zero (physics-reference 1.6); the dissipated power stays >= 0.
-  if (f < 0.0) f = 0.0;
-  return {f, (f - elastic) * overlapRate, elastic};
+  const NormalForce f = gonthierLaw(k, overlap, overlapRate, dampingPerSpeed, maxDamping);
+  caps += f.capped;
+  return f;
 }
 
 } // namespace pdamp

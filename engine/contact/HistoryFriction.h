@@ -8,31 +8,42 @@
 //    shortened to match; when it sticks, the damping -gamma_t v_t is added without a cap;
 //  - k_t = 8 G* sqrt(R* d), gamma_t = -2 sqrt(5/6) beta sqrt(k_t m*) (m*, not the tangential mass 2/7 m*).
 #include "engine/contact/FrictionLaws.h"
-#include "core/Vec3.h"
 
 #include <cmath>
 
 namespace pdamp {
 
-// s: the contact's spring; n: the normal (j to i); vt: tangential velocity of the contact point of i
-// relative to j. Returns the force on i; adds the work against the relative motion, -F_t . v_t (what the
-// spring stores is taken out by the ledger, as for the sticking law: SpringState).
+// The model for one contact (T = double) or a register's width of them (lanes::Real). xi: the spring, updated
+// in place; n: the normal (j to i); vt: tangential velocity of the contact point of i relative to j. Both
+// branches of the Coulomb test are computed and one kept (at mu = 0.1 most contacts of a shaken bed slide).
+// The power is the work against the relative motion, -F_t . v_t (what the spring stores is taken out by the
+// ledger, as for the sticking law: SpringState).
+template <class T>
+[[gnu::always_inline]] inline TangentialForce<T> historyLaw(law::VecOf<T>& xi, const law::VecOf<T>& n,
+                                                            const law::VecOf<T>& vt, const T& fn, double mu,
+                                                            const T& kt, const T& gammat, double dt) {
+  using V = law::VecOf<T>;
+  xi = xi + law::splat<T>(dt) * vt;
+  xi = xi - law::dot(xi, n) * n;
+  const V spring = (-kt) * xi;
+  const T springForce = kt * law::norm(xi);
+  const T limit = mu * law::abs(fn);
+  const law::MaskOf<T> slides = springForce > limit;
+  const T shrink = limit / springForce; // kept only where springForce > limit >= 0
+  const V slid = shrink * spring;
+  const V stuck = spring - gammat * vt;
+  const V ft = law::select(slides, slid, stuck);
+  xi = law::select(slides, V(shrink * xi),
+                   xi); // LIGGGHTS: xi = -F_t / k_t, the same vector; one division fewer
+  return {ft, -law::dot(ft, vt)};
+}
+
+// One contact: s is the contact's spring. Returns the force on i; adds the power.
 inline Vec3 historyFriction(SpringState& s, const Vec3& n, const Vec3& vt, double fn, double mu, double kt,
                             double gammat, double dt, double& power) {
-  s.xi += dt * vt;
-  s.xi -= s.xi.dot(n) * n;
-  Vec3 ft = -kt * s.xi;
-  const double spring = kt * s.xi.norm();
-  const double limit = mu * std::abs(fn);
-  if (spring > limit) {
-    const double shrink = limit / spring; // spring > limit >= 0, so spring > 0
-    ft *= shrink;
-    s.xi *= shrink; // LIGGGHTS: xi = -F_t / k_t, the same vector; one division fewer
-  } else {
-    ft -= gammat * vt;
-  }
-  power += -ft.dot(vt);
-  return ft;
+  const TangentialForce<double> f = historyLaw(s.xi, n, vt, fn, mu, kt, gammat, dt);
+  power += f.power;
+  return f.force;
 }
 
 } // namespace pdamp

@@ -1,6 +1,7 @@
 #pragma once
 // The normal contact laws a run can choose (`contact.normal`), their per-pair constants and their forces.
-// The law is a template parameter of the contact loops (DemSystem), so none of this is decided per contact.
+// The law is a template parameter of the contact loops (engine/system), so none of this is decided per
+// contact.
 //
 //   gonthier        Hertz + Gonthier hysteresis damping, paper Eq. (12)-(14) (GonthierLaw.h).
 //   liggghts-hertz  LIGGGHTS 3.8 `model hertz`: F = k d^(3/2) + gamma_n d_dot,
@@ -22,7 +23,7 @@ enum class NormalLaw { Gonthier, LiggghtsHertz, Linear };
 
 const char* normalLawName(NormalLaw law); // the scenario key's value: "gonthier", "liggghts-hertz", "linear"
 
-// Elastic Hertz contact duration t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5) (physics-reference 2).
+// Elastic Hertz contact duration t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5) (docs/physics.md 2).
 double hertzContactTime(double mStar, double rStar, double eStar, double speed);
 
 // Damping ratio of a linear oscillator whose restitution is e: zeta = -ln e / sqrt(pi^2 + ln^2 e).
@@ -46,23 +47,35 @@ NormalLawCoefficients normalLawCoefficients(NormalLaw law, double eStar, double 
 // Contact time of the linear law, pi / omega_d with omega_d = sqrt(k/m* - (c/2m*)^2).
 double linearContactTime(const NormalLawCoefficients& c, double mStar);
 
-// One evaluation of law N. damping/maxDamping/caps are Gonthier's per-contact coefficient and its cap.
+// Law N, one set of formulas for one contact (T = double) and a register's width of contacts
+// (T = lanes::Real): k and damping as in NormalLawCoefficients; gonthierDamping and maxDamping are Gonthier's
+// per-contact coefficient (dbar/e)/d_dot_a and its cap, unread by the other laws.
+template <NormalLaw N, class T>
+[[gnu::always_inline]] inline BasicNormalForce<T> normalLaw(const T& k, const T& damping, const T& overlap,
+                                                            const T& overlapRate, const T& gonthierDamping,
+                                                            const T& maxDamping) {
+  if constexpr (N == NormalLaw::Gonthier) {
+    return gonthierLaw(k, overlap, overlapRate, gonthierDamping, maxDamping);
+  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
+    const T root = law::sqrt(overlap);
+    const T elastic = k * overlap * root;
+    const T viscous = damping * law::sqrt(root) * overlapRate;
+    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}};
+  } else {
+    const T elastic = k * overlap;
+    const T viscous = damping * overlapRate;
+    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}};
+  }
+}
+
+// One contact of law N; counts a capped Gonthier damping in `caps`.
 template <NormalLaw N>
 [[gnu::always_inline]] inline NormalForce normalForce(const NormalLawCoefficients& c, double overlap,
                                                       double overlapRate, double gonthierDamping,
                                                       double maxDamping, long& caps) {
-  if constexpr (N == NormalLaw::Gonthier) {
-    return gonthierForce(c.k, overlap, overlapRate, gonthierDamping, maxDamping, caps);
-  } else if constexpr (N == NormalLaw::LiggghtsHertz) {
-    const double root = std::sqrt(overlap);
-    const double elastic = c.k * overlap * root;
-    const double viscous = c.damping * std::sqrt(root) * overlapRate;
-    return {elastic + viscous, viscous * overlapRate, elastic};
-  } else {
-    const double elastic = c.k * overlap;
-    const double viscous = c.damping * overlapRate;
-    return {elastic + viscous, viscous * overlapRate, elastic};
-  }
+  const NormalForce f = normalLaw<N>(c.k, c.damping, overlap, overlapRate, gonthierDamping, maxDamping);
+  if constexpr (N == NormalLaw::Gonthier) caps += f.capped;
+  return f;
 }
 
 // Elastic energy stored at this overlap: 2/5 k d^(5/2) for the Hertz laws, 1/2 k d^2 for the linear one.
