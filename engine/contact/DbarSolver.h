@@ -1,5 +1,5 @@
 #pragma once
-// The Gonthier damping parameter dbar(e) of paper Eq. (12), solved exactly (physics-reference 1.3).
+// The Gonthier damping parameter dbar(e) of paper Eq. (12), solved exactly (docs/physics.md 1.3).
 //
 // For F = k d^n (1 + (dbar/e) d_dot/d_dot_a) a single impact rebounds with restitution e_out where
 //   ln((1 + a) / (1 - a e_out)) = a (1 + e_out),   a = dbar/e.

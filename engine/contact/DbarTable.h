@@ -11,7 +11,7 @@ class DbarTable {
 public:
   static const DbarTable& instance(); // built on first use, thread-safe
 
-  // e is clamped to [kMinE, kMaxE] (physics-reference 7.4).
+  // e is clamped to [kMinE, kMaxE] (docs/physics.md 7.4).
   double factor(double e) const;
   static constexpr double kMinE = 0.05, kMaxE = 0.999;
 

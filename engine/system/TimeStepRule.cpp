@@ -40,7 +40,7 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
       c.binding = k.label;
     }
   }
-  // 20 steps per contact keep Gear's restitution error near 4e-4 (physics-reference 4.5) at peak omega dt of
+  // 20 steps per contact keep Gear's restitution error near 4e-4 (docs/physics.md 4.5) at peak omega dt of
   // 0.2, inside its stable range for e >= 0.75. Heavier damping (dbar/e = a) needs more for the same
   // accuracy: a binary impact rebounds within 0.01 of e from N = 10, 32 and 48 steps per contact at e = 0.8,
   // 0.5 and 0.36 (a = 0.37, 1.43, 2.45; bench_stability impact), about 20 a; 23 a keeps the error below

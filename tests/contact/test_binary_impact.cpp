@@ -32,7 +32,7 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(0.1, 0.5, 0.8, 0.95, 0.99), ::testing::Values(0.01, 0.1, 1.0, 5.0)));
 
 TEST(BinaryImpact, NearElasticContactTimeMatchesHertz) {
-  // For e = 0.99 the damped contact lasts about 0.1 % longer than the elastic one (physics-reference 1.7).
+  // For e = 0.99 the damped contact lasts about 0.1 % longer than the elastic one (docs/physics.md 1.7).
   for (auto pair : {BinaryImpactPair::SphereSphere, BinaryImpactPair::SphereWall}) {
     for (double v : {0.01, 0.1, 1.0, 5.0}) {
       const BinaryImpactResult r = simulateBinaryImpact(setup(pair, 0.99, v));
@@ -42,7 +42,7 @@ TEST(BinaryImpact, NearElasticContactTimeMatchesHertz) {
 }
 
 TEST(BinaryImpact, HertzContactTimeMatchesReferenceTable) {
-  // physics-reference 2: r 5 mm steel, pp at 1 m/s 30.1 us, on Al wall at 1 m/s 45.7 us.
+  // docs/physics.md 2: r 5 mm steel, pp at 1 m/s 30.1 us, on Al wall at 1 m/s 45.7 us.
   EXPECT_NEAR(simulateBinaryImpact(setup(BinaryImpactPair::SphereSphere, 0.9, 1.0)).hertzContactTime, 30.1e-6,
               0.1e-6);
   EXPECT_NEAR(simulateBinaryImpact(setup(BinaryImpactPair::SphereWall, 0.9, 1.0)).hertzContactTime, 45.7e-6,
