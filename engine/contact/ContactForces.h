@@ -57,8 +57,9 @@ template <class... Lanes> inline void repeatFirstLane(int count, Lanes&... perLa
 }
 
 // The normal law, then the sliding or the history friction, of `count` contacts in lanes (the sticking
-// spring runs one contact at a time in the callers: it has not been written in lanes). Each history spring
-// is read from and written back to springs[l], lanes below `count` only. Unused lanes repeat a used one.
+// spring runs one contact at a time in the callers, through tangentialForce: its rotation of the spring into
+// the tangent plane is written for one contact only). Each history spring is read from and written back to
+// springs[l], lanes below `count` only. Unused lanes repeat a used one.
 template <NormalLaw N, FrictionModel F>
 [[gnu::always_inline]] inline GroupForces
 groupForces(const GroupLaw& law, int count, const lanes::Vec& vRel, const lanes::Vec& nrm,
