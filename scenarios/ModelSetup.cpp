@@ -146,29 +146,19 @@ ModelSetup makeModelSetup(const Scenario& s) {
   m.settings.normalLaw = s.contact.normal;
 
   char buf[320];
-  switch (m.settings.normalLaw) {
-  case NormalLaw::Gonthier:
-    m.choices.emplace_back("normal law: Gonthier (Hertz + dbar/e damping, dbar solved exactly)");
-    break;
-  case NormalLaw::LiggghtsHertz:
-    m.choices.emplace_back(
-        "normal law: liggghts-hertz (LIGGGHTS 3.8 model hertz: Hertz + gamma_n = -2 sqrt(5/6) "
-        "beta sqrt(S_n m*) d_dot, no clamp of tensile force), chosen in contact.normal");
-    break;
-  case NormalLaw::Linear: {
+  if (hasReferenceSpeed(m.settings.normalLaw)) {
     const bool given = s.contact.referenceSpeed.has_value();
     m.settings.linearReferenceSpeed =
         given ? *s.contact.referenceSpeed : largestReferenceSpeed(s, m.maxRadius);
     std::snprintf(
         buf, sizeof buf,
-        "normal law: linear spring-dashpot, stiffness matched to the Hertz contact time at %.3g m/s "
-        "(%s), dashpot from e",
-        m.settings.linearReferenceSpeed,
+        "normal law: %s, stiffness matched to the Hertz contact time at %.3g m/s (%s), dashpot from e",
+        normalLawSummary(m.settings.normalLaw), m.settings.linearReferenceSpeed,
         given ? "contact.reference_speed_m_s"
               : "largest 2V + fall over one diameter of the excitation points");
     m.choices.emplace_back(buf);
-    break;
-  }
+  } else {
+    m.choices.emplace_back(std::string("normal law: ") + normalLawSummary(m.settings.normalLaw));
   }
   for (const auto& line : restitutionLines) m.choices.push_back(line);
   switch (m.settings.friction) {

@@ -4,6 +4,20 @@
 
 namespace pdamp {
 
+const char* normalLawSummary(NormalLaw law) {
+  switch (law) {
+  case NormalLaw::LiggghtsHertz:
+    return "liggghts-hertz (LIGGGHTS 3.8 model hertz: Hertz + gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*) "
+           "d_dot, "
+           "no clamp of tensile force), chosen in contact.normal";
+  case NormalLaw::Linear:
+    return "linear spring-dashpot";
+  case NormalLaw::Gonthier:
+    break;
+  }
+  return "Gonthier (Hertz + dbar/e damping, dbar solved exactly)";
+}
+
 const char* normalLawName(NormalLaw law) {
   switch (law) {
   case NormalLaw::LiggghtsHertz:

@@ -20,8 +20,19 @@
 namespace pdamp {
 
 enum class NormalLaw { Gonthier, LiggghtsHertz, Linear };
+// Every law a scenario can name, in the order the scenario reference lists them.
+inline constexpr NormalLaw kNormalLaws[] = {NormalLaw::Gonthier, NormalLaw::LiggghtsHertz, NormalLaw::Linear};
 
 const char* normalLawName(NormalLaw law); // the scenario key's value: "gonthier", "liggghts-hertz", "linear"
+// What the law is, in one line for the run summary ("normal law: ..."). The linear law's summary is completed
+// by the speed its stiffness is matched at, which the scenario chooses.
+const char* normalLawSummary(NormalLaw law);
+// The laws whose spring is matched to the Hertz contact time at a reference impact speed (linear): a run
+// chooses that speed (contact.reference_speed_m_s, or the excitation's largest impact speed), and the law's
+// own contact time replaces Hertz's in the time-step rule.
+constexpr bool hasReferenceSpeed(NormalLaw law) {
+  return law == NormalLaw::Linear;
+}
 
 // Elastic Hertz contact duration t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5) (docs/physics.md 2).
 double hertzContactTime(double mStar, double rStar, double eStar, double speed);

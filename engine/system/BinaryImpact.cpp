@@ -23,7 +23,7 @@ BinaryImpactResult simulateBinaryImpact(const BinaryImpactSetup& s) {
   res.hertzContactTime = hertzContactTime(mStar, rStar, eStar, s.speed);
   const double linearSpeed = s.linearReferenceSpeed.value_or(s.speed);
   res.lawContactTime = res.hertzContactTime;
-  if (s.law == NormalLaw::Linear) {
+  if (hasReferenceSpeed(s.law)) {
     const PairProperties& pp = table.get(0, wallImpact ? 1 : 0);
     res.lawContactTime =
         linearContactTime(normalLawCoefficients(s.law, eStar, pp.gStar, rStar, mStar,

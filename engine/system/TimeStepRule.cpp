@@ -28,8 +28,9 @@ TimeStepChoice autoTimeStep(const std::vector<ContactCandidate>& contacts, doubl
   TimeStepChoice c;
   c.referenceSpeed = referenceSpeed;
   c.contactTime = 1e300;
-  const bool linear = law == NormalLaw::Linear;
-  if (linear && !(linearSpeed > 0.0)) throw InputError("the linear normal law needs a reference speed > 0");
+  const bool linear = hasReferenceSpeed(law);
+  if (linear && !(linearSpeed > 0.0))
+    throw InputError(std::string("the ") + normalLawName(law) + " normal law needs a reference speed > 0");
   // The 23 a rule below is Gear's accuracy for the Gonthier coefficient a = dbar/e; the other laws' dashpots
   // stay below c dt / m* = 0.13 at 20 steps per contact for e >= 0.3 (performance.md, stability limits).
   if (law != NormalLaw::Gonthier) dampingFactor = 0.0;

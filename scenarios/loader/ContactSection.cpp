@@ -67,16 +67,17 @@ void restitution(const YamlReader& in, const Entry& e, const MaterialMap& mats, 
 ContactSpec readContact(const YamlReader& in, const Entry& e, const MaterialMap& mats) {
   in.requireMap(e, {"normal", "restitution", "friction", "reference_speed_m_s"});
   ContactSpec c;
-  std::string law = "gonthier";
+  std::string law = normalLawName(c.normal);
   if (auto n = in.find(e, "normal")) {
-    law = in.choice(*n, {"gonthier", "liggghts-hertz", "linear"});
-    c.normal = law == "liggghts-hertz" ? NormalLaw::LiggghtsHertz
-               : law == "linear"       ? NormalLaw::Linear
-                                       : NormalLaw::Gonthier;
+    std::vector<std::string_view> names;
+    for (NormalLaw l : kNormalLaws) names.emplace_back(normalLawName(l));
+    law = in.choice(*n, names);
+    for (NormalLaw l : kNormalLaws)
+      if (law == normalLawName(l)) c.normal = l;
   }
   const bool liggghts = c.normal == NormalLaw::LiggghtsHertz;
   if (auto v = in.find(e, "reference_speed_m_s")) {
-    if (c.normal != NormalLaw::Linear)
+    if (!hasReferenceSpeed(c.normal))
       in.failValue(*v, "only the linear normal law has a reference speed (contact.normal is " + law + ")");
     c.referenceSpeed = in.number(*v, "a speed > 0 [m/s]", [](double x) { return x > 0; });
   }

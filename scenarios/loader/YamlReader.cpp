@@ -22,7 +22,7 @@ std::string parentOf(const std::string& key) {
   return dot == std::string::npos ? std::string() : key.substr(0, dot);
 }
 
-std::string listNames(std::initializer_list<std::string_view> names) {
+std::string listNames(std::span<const std::string_view> names) {
   std::string out;
   for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
   return out;
@@ -165,6 +165,10 @@ std::string YamlReader::text(const Entry& e) const {
 }
 
 std::string YamlReader::choice(const Entry& e, std::initializer_list<std::string_view> allowed) const {
+  return choice(e, std::span(allowed.begin(), allowed.size()));
+}
+
+std::string YamlReader::choice(const Entry& e, std::span<const std::string_view> allowed) const {
   if (!e.node.IsScalar())
     failValue(e, "must be a name, got " + describe(e.node) + "; allowed: " + listNames(allowed));
   for (std::string_view a : allowed) {

@@ -10,6 +10,7 @@
 #include <charconv>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -43,7 +44,10 @@ std::string join(const std::string& parent, std::string_view name);
 // "a.b.c" -> "a.b"; a top-level key has the parent "".
 std::string parentOf(const std::string& key);
 // "a, b, c": the allowed names in a message.
-std::string listNames(std::initializer_list<std::string_view> names);
+std::string listNames(std::span<const std::string_view> names);
+inline std::string listNames(std::initializer_list<std::string_view> names) {
+  return listNames(std::span(names.begin(), names.size()));
+}
 
 // Quoted scalars (and explicit !!str) are strings in YAML: accepting "100" as a number would be a silent
 // coercion.
@@ -96,6 +100,7 @@ public:
   std::string text(const Entry& e) const; // a non-empty string
   // One of the allowed names.
   std::string choice(const Entry& e, std::initializer_list<std::string_view> allowed) const;
+  std::string choice(const Entry& e, std::span<const std::string_view> allowed) const;
   // [x, y, z], each element checked like number().
   Vec3 vec3(const Entry& e, std::string_view elementWhat, bool (*ok)(double)) const;
   // A data file named in the scenario: relative paths are looked up beside the scenario file, then in the
