@@ -117,12 +117,8 @@ public:
           .number("p_max_W", r.metrics.pMax)
           .number("e_diss_rad_J", r.metrics.eDissPerRad)
           .integer("measured_periods", r.measuredPeriods)
-          .integer("damping_caps", r.dampingCaps)
-          .integer("n_max", fill_.nMax)
-          .number("fill_ratio", fill_.fillRatio)
-          .number("kappa", fill_.kappa)
-          .number("clearance_m", fill_.clearance)
-          .text("walls", model_->walls.isMesh() ? "mesh" : "analytic");
+          .integer("damping_caps", r.dampingCaps);
+      containerJson(j, fill_, model_->walls.isMesh());
       std::printf("%s\n", j.str().c_str());
     }
     if (recorder_->recordsSeries()) writer_->writeSeries(index, recorder_->series());

@@ -13,6 +13,14 @@ std::string threadSetting(const Scenario& s) {
 
 } // namespace
 
+JsonLine& containerJson(JsonLine& j, const ClearanceEstimate& fill, bool meshWalls) {
+  return j.integer("n_max", fill.nMax)
+      .number("fill_ratio", fill.fillRatio)
+      .number("kappa", fill.kappa)
+      .number("clearance_m", fill.clearance)
+      .text("walls", meshWalls ? "mesh" : "analytic");
+}
+
 int bedSize(const Scenario& s) {
   int n = 0;
   for (const auto& g : s.particles) n += g.count;

@@ -3,6 +3,8 @@
 // the same path through RunCommand: the study runner, one results file, a save per finished point. The
 // report is what differs: a study prints its plan, progress and a realisations table; a single point prints
 // the long summary of its bed, excitation and results, and records its time series and snapshots.
+#include "containers/Capacity.h"
+#include "results/JsonLine.h"
 #include "results/ResultsWriter.h"
 #include "scenarios/MpiDistributor.h"
 #include "scenarios/PointRecorder.h"
@@ -55,6 +57,8 @@ public:
 };
 
 std::unique_ptr<RunReport> makePointReport(const RunContext& run);
+// The JSON line's fields of a case's container and bed: N_max, fill ratio, kappa, clearance, wall kind.
+JsonLine& containerJson(JsonLine& j, const ClearanceEstimate& fill, bool meshWalls);
 std::unique_ptr<RunReport> makeStudyReport(const RunContext& run);
 
 // What the step loop of one point of `s` runs on, for the summaries: `asked` is simulation.threads

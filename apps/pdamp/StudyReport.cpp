@@ -25,11 +25,7 @@ struct CaseContainer {
 // under "case".
 std::string studyPointJson(const PointRecord& p, const PointResult* r, const CaseContainer& c) {
   JsonLine j = pointJson(p);
-  j.integer("n_max", c.fill.nMax)
-      .number("fill_ratio", c.fill.fillRatio)
-      .number("kappa", c.fill.kappa)
-      .number("clearance_m", c.fill.clearance)
-      .text("walls", c.meshWalls ? "mesh" : "analytic");
+  containerJson(j, c.fill, c.meshWalls);
   studyPlaceJson(j, p);
   if (r) j.integer("stationary", r->trend.stationary ? 1 : 0);
   return j.str();
