@@ -11,6 +11,7 @@ packages=(
   libassimp-dev       # mesh import (STL, OBJ, PLY)
   libhdf5-dev         # results files
   libyaml-cpp-dev     # scenario files
+  libcli11-dev        # the pdamp command line
   libgtest-dev        # tests
   libbenchmark-dev    # bench/
   libopenmpi-dev openmpi-bin # mpirun -np K pdamp run (optional at build time; tests use 2 ranks)

@@ -1,4 +1,5 @@
 // `pdamp collide`: one binary impact with the run's own contact code.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "core/Errors.h"
 #include "engine/particles/MaterialLibrary.h"
@@ -35,40 +36,32 @@ int collideCommand(const std::vector<std::string>& args) {
   bool json = false;
   std::string material = "S235", wallMaterial = "AL6060", pair = "sphere-sphere";
   double e = 0.8;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp collide: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--json")
-      json = true;
-    else if (a == "--pair")
-      pair = value();
-    else if (a == "--material")
-      material = value();
-    else if (a == "--wall-material")
-      wallMaterial = value();
-    else if (a == "--radius")
-      s.radius = parseNumber(a, value());
-    else if (a == "--restitution")
-      e = parseNumber(a, value());
-    else if (a == "--speed")
-      s.speed = parseNumber(a, value());
-    else if (a == "--dt")
-      s.dt = parseNumber(a, value());
-    else if (a == "--integrator") {
-      const std::string v = value();
-      if (v == "gear5")
-        s.integrator = IntegratorChoice::Gear5;
-      else if (v == "verlet")
-        s.integrator = IntegratorChoice::VelocityVerlet;
-      else
-        throw InputError("pdamp collide: --integrator '" + v + "'; allowed: gear5, verlet");
-    } else
-      throw InputError("pdamp collide: unknown option '" + a +
-                       "'; allowed: --pair, --material, --wall-material, --radius, --restitution, --speed, "
-                       "--integrator, --dt, --json");
+  std::string radius, restitution, speed, dt, integrator;
+  CommandLine cli("pdamp collide", "One binary impact with the run's own contact code and integrator: the "
+                                   "measured restitution and contact time.");
+  cli.value("--pair", pair, "sphere-sphere|sphere-wall", "what collides (default sphere-sphere)");
+  cli.value("--material", material, "NAME", "the spheres' built-in material (default S235)");
+  cli.value("--wall-material", wallMaterial, "NAME", "the wall's built-in material (default AL6060)");
+  cli.value("--radius", radius, "R", "sphere radius [m] (default 0.005)");
+  cli.value("--restitution", restitution, "E", "target coefficient of restitution in (0, 1) (default 0.8)");
+  cli.value("--speed", speed, "V", "impact speed [m/s] (default 1)");
+  cli.value("--integrator", integrator, "gear5|verlet", "the integrator (default gear5)");
+  cli.value("--dt", dt, "DT", "time step [s] (default: the run's rule)");
+  cli.flag("--json", json, "one JSON object on stdout");
+  if (!cli.parse(args)) return 0;
+  cli.count(0, 0, "argument", "pdamp collide [OPTIONS]");
+  const CLI::App& app = cli.app();
+  if (app.count("--radius") > 0) s.radius = parseNumber("--radius", radius);
+  if (app.count("--restitution") > 0) e = parseNumber("--restitution", restitution);
+  if (app.count("--speed") > 0) s.speed = parseNumber("--speed", speed);
+  if (app.count("--dt") > 0) s.dt = parseNumber("--dt", dt);
+  if (app.count("--integrator") > 0) {
+    if (integrator == "gear5")
+      s.integrator = IntegratorChoice::Gear5;
+    else if (integrator == "verlet")
+      s.integrator = IntegratorChoice::VelocityVerlet;
+    else
+      throw InputError("pdamp collide: --integrator '" + integrator + "'; allowed: gear5, verlet");
   }
   if (pair == "sphere-sphere")
     s.pair = BinaryImpactPair::SphereSphere;

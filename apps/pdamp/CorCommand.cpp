@@ -1,4 +1,5 @@
 // `pdamp cor`: coefficient of restitution e(v) of a sphere impact by the axisymmetric impact FEA.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "core/Errors.h"
 #include "engine/fea/FeaMaterialLibrary.h"
@@ -59,28 +60,23 @@ J2PerzynaMaterial material(const std::string& flag, const std::string& name) {
 int corCommand(const std::vector<std::string>& args) {
   std::string sphere = "S235", against = "S235", out, velocities = "0.01:5:12";
   double radius = 0.005, refinement = 1.0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp cor: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--sphere")
-      sphere = value();
-    else if (a == "--against")
-      against = value();
-    else if (a == "--radius")
-      radius = parsePositive(a, value());
-    else if (a == "--velocities")
-      velocities = value();
-    else if (a == "--refinement")
-      refinement = parsePositive(a, value());
-    else if (a == "--out")
-      out = value();
-    else
-      throw InputError("pdamp cor: unknown option '" + a +
-                       "'; allowed: --sphere, --against, --radius, --velocities, --refinement, --out");
-  }
+  std::string radiusText, refinementText;
+  CommandLine cli("pdamp cor",
+                  "Restitution e(v) of a sphere impact by pdamp's axisymmetric "
+                  "elastic-viscoplastic impact FEA, written as a table for contact.restitution.");
+  cli.value("--sphere", sphere, "NAME", "the sphere's FEA material (default S235)");
+  cli.value("--radius", radiusText, "R", "sphere radius [m] (default 0.005)");
+  cli.value("--against", against, "NAME|rigid",
+            "the partner: the same material (two identical spheres), another (the paper's clamped cylinder "
+            "wall) or rigid (default S235)");
+  cli.value("--velocities", velocities, "LO:HI:N|V1,V2,...",
+            "impact speeds [m/s]: N log-spaced from LO to HI, or a list (default 0.01:5:12)");
+  cli.value("--refinement", refinementText, "F", "mesh refinement factor (default 1)");
+  cli.value("--out", out, "FILE.csv", "the table to write (required)");
+  if (!cli.parse(args)) return 0;
+  cli.count(0, 0, "argument", "pdamp cor --out FILE.csv [OPTIONS]");
+  if (cli.app().count("--radius") > 0) radius = parsePositive("--radius", radiusText);
+  if (cli.app().count("--refinement") > 0) refinement = parsePositive("--refinement", refinementText);
   if (out.empty()) throw InputError("pdamp cor: --out FILE.csv is required");
   ImpactSetup setup;
   setup.sphereMaterial = material("--sphere", sphere);

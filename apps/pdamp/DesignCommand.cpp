@@ -1,6 +1,7 @@
 // `pdamp design`: the bouncing-bed design rule (paper Eqs. 18-21) for a scenario's container and bed:
 // relative clearance, optimal stroke, the loss at the optimum and eta* against the stroke.
 #include "analysis/BouncingBed.h"
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "containers/Capacity.h"
 #include "core/Errors.h"
@@ -25,9 +26,8 @@ namespace pdamp {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr const char* kUsage = "usage: pdamp design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set "
-                               "KEY=VALUE]... [--results FILE.h5] "
-                               "[--json]";
+constexpr const char* kUsage = "pdamp design SCENARIO.yaml [--n-max N] [--frequency-hz F] [--set "
+                               "KEY=VALUE]... [--results FILE.h5] [--json]";
 
 struct DesignOptions {
   std::string scenario;
@@ -84,37 +84,26 @@ double parsePositive(const std::string& flag, const std::string& text) {
   return v;
 }
 
-DesignOptions parseDesign(const std::vector<std::string>& args) {
-  DesignOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw InputError(std::string("pdamp design: ") + flag + " needs a value");
-      return args[++i];
-    };
-    if (a == "--json")
-      o.json = true;
-    else if (a == "--n-max")
-      o.nMax = parseCount(a, value("--n-max"));
-    else if (a == "--frequency-hz")
-      o.frequencyHz = parsePositive(a, value("--frequency-hz"));
-    else if (a == "--set")
-      o.overrides.push_back(value("--set"));
-    else if (a == "--results")
-      o.results = value("--results");
-    else if (a.rfind("--set=", 0) == 0)
-      o.overrides.push_back(a.substr(6));
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp design: unknown option '" + a +
-                       "'; allowed: --n-max N, --frequency-hz F, --set KEY=VALUE, --results FILE.h5, --json");
-    else if (o.scenario.empty())
-      o.scenario = a;
-    else
-      throw InputError("pdamp design: more than one scenario file given ('" + o.scenario + "', '" + a + "')");
-  }
-  if (o.scenario.empty())
-    throw InputError(std::string("pdamp design: no scenario file given (") + kUsage + ")");
-  return o;
+// Parses the arguments; false when --help was asked for (printed).
+bool parseDesign(const std::vector<std::string>& args, DesignOptions& o) {
+  CommandLine cli("pdamp design",
+                  "The bouncing-bed design rule (paper Eqs. 18-21) for a scenario's container "
+                  "and bed: clearance, optimal stroke, the loss at the optimum and eta* "
+                  "against the stroke.");
+  cli.positional("scenario", "SCENARIO.yaml", "the scenario file");
+  std::string nMax, frequency;
+  cli.value("--n-max", nMax, "N", "the container's capacity N_max (default: its ordered-layer fill)");
+  cli.value("--frequency-hz", frequency, "F", "the frequency for V_opt, Gamma_opt and the energies");
+  cli.repeated("--set", o.overrides, "KEY=VALUE", "override a scenario key by its dotted path (repeatable)");
+  cli.value("--results", o.results, "FILE.h5",
+            "a simulated map of this scenario: its optimal stroke beside the predicted one");
+  cli.flag("--json", o.json, "one JSON object on stdout");
+  if (!cli.parse(args)) return false;
+  cli.count(1, 1, "scenario file", kUsage);
+  o.scenario = cli.files()[0];
+  if (cli.app().count("--n-max") > 0) o.nMax = parseCount("--n-max", nMax);
+  if (cli.app().count("--frequency-hz") > 0) o.frequencyHz = parsePositive("--frequency-hz", frequency);
+  return true;
 }
 
 double maxRadius(const Scenario& s) {
@@ -150,7 +139,8 @@ std::string rowJson(const StrokeRow& r) {
 } // namespace
 
 int designCommand(const std::vector<std::string>& args) {
-  const DesignOptions o = parseDesign(args);
+  DesignOptions o;
+  if (!parseDesign(args, o)) return 0;
   const Scenario s = loadScenarioFile(o.scenario, o.overrides);
 
   const auto container = makeContainer(s.container, s.sourceFile);

@@ -2,6 +2,7 @@
 // excitation point (apps/pdamp/LiggghtsDeck.h) with its container surface, particle data and the start state
 // as a pdamp particle-state file, so that both codes run the same scene from the same bed
 // (bench/peers/liggghts/ runs them side by side).
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/LiggghtsDeck.h"
 #include "core/Errors.h"
@@ -19,7 +20,7 @@ namespace pdamp {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdamp liggghts SCENARIO.yaml OUT_DIR [--state STATE.csv] [--set KEY=VALUE]...";
+    "pdamp liggghts SCENARIO.yaml OUT_DIR [--state STATE.csv] [--set KEY=VALUE]...";
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
@@ -29,28 +30,19 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
 } // namespace
 
 int liggghtsCommand(const std::vector<std::string>& args) {
-  std::string scenario, outDir, state;
+  CommandLine cli("pdamp liggghts",
+                  "Write a LIGGGHTS 3.8 input deck of the scenario's excitation point (mesh, "
+                  "materials, friction, dt and the start state).");
+  cli.positional("scenario", "SCENARIO.yaml", "the scenario file");
+  cli.positional("out_dir", "OUT_DIR", "the folder to write the deck to");
   std::vector<std::string> overrides;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp liggghts: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--set")
-      overrides.push_back(value());
-    else if (a == "--state")
-      state = value();
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp liggghts: unknown option '" + a + "'; " + kUsage);
-    else if (scenario.empty())
-      scenario = a;
-    else if (outDir.empty())
-      outDir = a;
-    else
-      throw InputError(std::string("pdamp liggghts: too many arguments; ") + kUsage);
-  }
-  if (outDir.empty()) throw InputError(std::string("pdamp liggghts: ") + kUsage);
+  std::string state;
+  cli.value("--state", state, "STATE.csv", "start from this particle-state file instead of a fresh bed");
+  cli.repeated("--set", overrides, "KEY=VALUE", "override a scenario key by its dotted path (repeatable)");
+  if (!cli.parse(args)) return 0;
+  cli.count(2, 2, "scenario file and output folder", kUsage);
+  const std::string& scenario = cli.files()[0];
+  const std::string& outDir = cli.files()[1];
   // The state as if the scenario said initial_state.file (an absolute path: --set paths are otherwise taken
   // beside the scenario file).
   if (!state.empty()) {

@@ -1,6 +1,7 @@
 // `pdamp mesh export SCENARIO.yaml OUT.stl`: writes the container a scenario builds, as the run's mesh path
 // sees it (a primitive tessellated as for `walls: mesh`, an imported mesh after units, transform, welding and
 // orientation), so a user can inspect it in any CAD viewer or feed it back as a mesh container.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "containers/Container.h"
 #include "core/Errors.h"
@@ -14,44 +15,35 @@ namespace pdamp {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdamp mesh export SCENARIO.yaml OUT.stl [--units m|mm|in] [--ascii] [--outward] [--lab] "
+    "pdamp mesh export SCENARIO.yaml OUT.stl [--units m|mm|in] [--ascii] [--outward] [--lab] "
     "[--set KEY=VALUE]...";
 
 } // namespace
 
 int meshCommand(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] != "export") throw InputError(std::string("pdamp mesh: ") + kUsage);
-  std::string scenario, out;
+  CommandLine cli("pdamp mesh export", "Write the container a scenario builds as STL (container frame by "
+                                       "default), as the run's mesh path sees it.");
+  cli.positional("scenario", "SCENARIO.yaml", "the scenario file");
+  cli.positional("stl", "OUT.stl", "the STL file to write");
   std::vector<std::string> overrides;
+  std::string units = "mm";
+  bool ascii = false, outward = false, lab = false;
+  cli.value("--units", units, "m|mm|in", "length unit of the STL coordinates (default mm)");
+  cli.flag("--ascii", ascii, "ASCII STL instead of binary");
+  cli.flag("--outward", outward, "normals out of the cavity (a CAD solid) instead of into it");
+  cli.flag("--lab", lab, "the container as it sits in the lab (its orientation applied)");
+  cli.repeated("--set", overrides, "KEY=VALUE", "override a scenario key by its dotted path (repeatable)");
+  const bool help = !args.empty() && (args[0] == "--help" || args[0] == "-h");
+  if (!help && (args.empty() || args[0] != "export"))
+    throw InputError(std::string("pdamp mesh: usage: ") + kUsage);
+  if (!cli.parse(std::vector<std::string>(args.begin() + (help ? 0 : 1), args.end()))) return 0;
+  cli.count(2, 2, "scenario file and STL file", kUsage);
+  const std::string& scenario = cli.files()[0];
+  const std::string& out = cli.files()[1];
   StlWriteOptions stl;
-  stl.units = LengthUnit::Millimetre;
-  bool lab = false;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp mesh export: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--units")
-      stl.units = parseLengthUnit(value(), "", "--units");
-    else if (a == "--ascii")
-      stl.format = StlFormat::Ascii;
-    else if (a == "--outward")
-      stl.outwardNormals = true;
-    else if (a == "--lab")
-      lab = true;
-    else if (a == "--set")
-      overrides.push_back(value());
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp mesh export: unknown option '" + a + "'; " + kUsage);
-    else if (scenario.empty())
-      scenario = a;
-    else if (out.empty())
-      out = a;
-    else
-      throw InputError(std::string("pdamp mesh export: too many arguments; ") + kUsage);
-  }
-  if (out.empty()) throw InputError(std::string("pdamp mesh export: ") + kUsage);
+  stl.units = parseLengthUnit(units, "", "--units");
+  if (ascii) stl.format = StlFormat::Ascii;
+  stl.outwardNormals = outward;
   const Scenario s = loadScenarioFile(scenario, overrides);
   const auto container = makeContainer(s.container, s.sourceFile);
   TriangleMesh mesh = container->surface();

@@ -1,6 +1,7 @@
 // `pdamp metrics SCENARIO.yaml SERIES.csv`: eta*, the loss factor and the effective mass of a container-force
 // series recorded outside pdamp (another DEM code run on the same scene, an experiment), computed by the
 // code `pdamp run` uses on its own series, over the scenario's measured window and at its time step.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "core/Errors.h"
 #include "results/JsonLine.h"
@@ -12,30 +13,23 @@
 namespace pdamp {
 
 namespace {
-constexpr const char* kUsage = "usage: pdamp metrics SCENARIO.yaml SERIES.csv [--set KEY=VALUE]... [--json]";
+constexpr const char* kUsage = "pdamp metrics SCENARIO.yaml SERIES.csv [--set KEY=VALUE]... [--json]";
 } // namespace
 
 int metricsCommand(const std::vector<std::string>& args) {
-  std::string scenario, seriesFile;
+  CommandLine cli("pdamp metrics", "eta*, eta and m_eff of a container-force series recorded elsewhere, "
+                                   "analysed over the scenario's measured window as pdamp run does.");
+  cli.positional("scenario", "SCENARIO.yaml", "the scenario file");
+  cli.positional("series", "SERIES.csv",
+                 "the series: CSV time_s,bed_force_N[,velocity_m_s] at the scenario's dt from t = 0");
   std::vector<std::string> overrides;
   bool json = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--json")
-      json = true;
-    else if (a == "--set") {
-      if (i + 1 >= args.size()) throw InputError("pdamp metrics: --set needs KEY=VALUE");
-      overrides.push_back(args[++i]);
-    } else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp metrics: unknown option '" + a + "'; " + kUsage);
-    else if (scenario.empty())
-      scenario = a;
-    else if (seriesFile.empty())
-      seriesFile = a;
-    else
-      throw InputError(std::string("pdamp metrics: too many arguments; ") + kUsage);
-  }
-  if (seriesFile.empty()) throw InputError(std::string("pdamp metrics: ") + kUsage);
+  cli.repeated("--set", overrides, "KEY=VALUE", "override a scenario key by its dotted path (repeatable)");
+  cli.flag("--json", json, "one JSON object on stdout");
+  if (!cli.parse(args)) return 0;
+  cli.count(2, 2, "scenario file and series file", kUsage);
+  const std::string& scenario = cli.files()[0];
+  const std::string& seriesFile = cli.files()[1];
   const Scenario s = loadScenarioFile(scenario, overrides);
   const ModelSetup model = makeModelSetup(s);
   const ForceSeries series = readForceSeries(seriesFile);

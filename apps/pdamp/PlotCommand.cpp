@@ -2,6 +2,7 @@
 // lines of constant stroke and the design rule's X_opt, the motion modes; Figs. 21/23: normal over friction
 // dissipation), drawn by tools/pdamp_plots/maps.py with Debian's matplotlib. This file checks the arguments
 // and the results file first, so that bad input gets pdamp's one-line errors, then runs the script.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PlotScript.h"
 #include "core/Errors.h"
@@ -39,33 +40,23 @@ std::string oneOf(const std::string& flag, const std::string& v, const std::vect
   throw InputError("pdamp plot: " + flag + " needs one of " + list + ", got '" + v + "'");
 }
 
-PlotOptions parsePlot(const std::vector<std::string>& args) {
-  PlotOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp plot: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--out-dir") {
-      o.outDir = value();
-      if (o.outDir.empty()) throw InputError("pdamp plot: --out-dir needs a folder, got ''");
-    } else if (a == "--format") {
-      o.format = oneOf(a, value(), {"png", "pdf", "both"});
-    } else if (a == "--what") {
-      o.what = oneOf(a, value(), {"etastar", "modes", "split", "all"});
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("pdamp plot: unknown option '" + a +
-                       "'; allowed: --out-dir DIR, --format png|pdf|both, --what etastar|modes|split|all");
-    } else if (o.file.empty()) {
-      o.file = a;
-    } else {
-      throw InputError("pdamp plot: more than one results file given ('" + o.file + "', '" + a + "')");
-    }
-  }
-  if (o.file.empty())
-    throw InputError(std::string("pdamp plot: no results file given (usage: ") + kUsage + ")");
-  return o;
+// Parses the arguments; false when --help was asked for (printed).
+bool parsePlot(const std::vector<std::string>& args, PlotOptions& o) {
+  CommandLine cli("pdamp plot",
+                  "Maps of a study over log frequency and log Gamma: eta* with strokes and X_opt, "
+                  "motion modes, normal/friction split (Python matplotlib).");
+  cli.positional("results", "RESULTS.h5", "the results file of a pdamp run");
+  cli.value("--out-dir", o.outDir, "DIR", "where the pictures go (default: beside the results file)");
+  cli.value("--format", o.format, "png|pdf|both", "picture format (default png)");
+  cli.value("--what", o.what, "etastar|modes|split|all", "which maps (default all)");
+  if (!cli.parse(args)) return false;
+  cli.count(1, 1, "results file", kUsage);
+  o.file = cli.files()[0];
+  if (cli.app().count("--out-dir") > 0 && o.outDir.empty())
+    throw InputError("pdamp plot: --out-dir needs a folder, got ''");
+  oneOf("--format", o.format, {"png", "pdf", "both"});
+  oneOf("--what", o.what, {"etastar", "modes", "split", "all"});
+  return true;
 }
 
 // Checks that the file is a results file with points to draw, with the errors pdamp gives everywhere else.
@@ -81,7 +72,8 @@ void checkResults(const PlotOptions& o) {
 } // namespace
 
 int plotCommand(const std::vector<std::string>& args) {
-  PlotOptions o = parsePlot(args);
+  PlotOptions o;
+  if (!parsePlot(args, o)) return 0;
   checkResults(o);
   if (o.outDir.empty()) {
     const fs::path parent = fs::path(o.file).parent_path();

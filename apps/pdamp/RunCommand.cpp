@@ -2,6 +2,7 @@
 // once, simulate every point on all cores (or over MPI ranks), save each finished point at once, report. A
 // single point is a study of one item whose report prints the full summary (apps/pdamp/RunReport.h); a study
 // prints progress and a table. Running the same command again resumes a study that was stopped or killed.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/RunReport.h"
 #include "apps/pdamp/StopSignal.h"
@@ -31,48 +32,52 @@ std::string snapshotsValue(const std::string& v) {
   return v;
 }
 
-RunOptions parseRun(const std::vector<std::string>& args) {
-  RunOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw InputError(std::string("pdamp run: ") + flag + " needs a value");
-      return args[++i];
-    };
-    if (a == "--json")
-      o.json = true;
-    else if (a == "--set")
-      o.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      o.overrides.push_back(a.substr(6));
-    else if (a == "--export-state")
-      o.exportState = value("--export-state");
-    else if (a == "--out")
-      o.out = value("--out");
-    else if (a == "--threads") {
-      const std::string t = value("--threads");
-      if (t.empty() || t.size() > 4 || t.find_first_not_of("0123456789") != std::string::npos ||
-          std::stoi(t) < 1)
-        throw InputError("pdamp run: --threads needs a whole number >= 1, got '" + t + "'");
-      o.threads = std::stoi(t);
-    } else if (a == "--fresh")
-      o.fresh = true;
-    else if (a == "--series") // shorthands for output keys, applied in order with the --set overrides
-      o.overrides.push_back("output.series=true");
-    else if (a == "--snapshots")
-      o.overrides.push_back("output.snapshots=" + snapshotsValue(value("--snapshots")));
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp run: unknown option '" + a +
-                       "'; allowed: --json, --set KEY=VALUE, --export-state FILE, --out FILE.h5, --series, "
-                       "--snapshots none|crossings|N, --threads N, --fresh");
-    else if (o.scenario.empty())
-      o.scenario = a;
-    else
-      throw InputError("pdamp run: more than one scenario file given ('" + o.scenario + "', '" + a + "')");
+constexpr const char* kRunUsage = "pdamp run SCENARIO.yaml [OPTIONS]";
+
+// Parses the arguments; false when --help was asked for (printed).
+bool parseRun(const std::vector<std::string>& args, RunOptions& o) {
+  CommandLine cli("pdamp run",
+                  "Simulate a scenario: one excitation point (a summary) or a study of cases x "
+                  "realisations x points (progress and a table), saved to an HDF5 results file.");
+  cli.positional("scenario", "SCENARIO.yaml", "the scenario file (docs/scenario-reference.md)");
+  std::vector<std::string> sets, snapshots;
+  std::string threads;
+  bool series = false;
+  cli.flag("--json", o.json, "one JSON object per excitation point on stdout (the summary goes to stderr)");
+  CLI::Option* setOption = cli.repeated("--set", sets, "KEY=VALUE",
+                                        "override a scenario key by its dotted path, e.g. "
+                                        "excitation.frequency_hz=60 (repeatable)");
+  cli.value("--export-state", o.exportState, "FILE", "write the settled bed as a particle-state CSV file");
+  cli.value("--out", o.out, "FILE.h5", "the results file (default results/NAME.h5)");
+  CLI::Option* seriesOption =
+      cli.flag("--series", series, "record the measured window's time series (same as output.series=true)");
+  CLI::Option* snapshotsOption =
+      cli.repeated("--snapshots", snapshots, "none|crossings|N",
+                   "record particle snapshots at the x = 0 crossings or N per period (output.snapshots)");
+  cli.value("--threads", threads, "N", "use at most N threads (default: every core)");
+  cli.flag("--fresh", o.fresh, "start a study over instead of resuming its results file");
+  if (!cli.parse(args)) return false;
+  cli.count(1, 1, "scenario file", kRunUsage);
+  o.scenario = cli.files()[0];
+  if (cli.app().count("--threads") > 0) {
+    const std::string& t = threads;
+    if (t.empty() || t.size() > 4 || t.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(t) < 1)
+      throw InputError("pdamp run: --threads needs a whole number >= 1, got '" + t + "'");
+    o.threads = std::stoi(t);
   }
-  if (o.scenario.empty())
-    throw InputError("pdamp run: no scenario file given (usage: pdamp run SCENARIO.yaml)");
-  return o;
+  // --series and --snapshots are shorthands for output keys, applied in command-line order with the --set
+  // overrides (a later one wins).
+  std::size_t nextSet = 0, nextSnapshots = 0;
+  for (const CLI::Option* opt : cli.app().parse_order()) {
+    if (opt == setOption)
+      o.overrides.push_back(sets.at(nextSet++));
+    else if (opt == seriesOption)
+      o.overrides.push_back("output.series=true");
+    else if (opt == snapshotsOption)
+      o.overrides.push_back("output.snapshots=" + snapshotsValue(snapshots.at(nextSnapshots++)));
+  }
+  return true;
 }
 
 // Every run, one point or many: the results file (resumed for a study unless --fresh), the points on the
@@ -166,7 +171,8 @@ int runStudy(const RunOptions& o, const Study& study, bool onePoint, std::FILE* 
 } // namespace
 
 int runCommand(const std::vector<std::string>& args) {
-  const RunOptions o = parseRun(args);
+  RunOptions o;
+  if (!parseRun(args, o)) return 0;
   const Study study = loadStudy(o.scenario, o.overrides);
   // Human-readable lines go to stderr with --json, so stdout stays one JSON object per line.
   std::FILE* say = o.json ? stderr : stdout;

@@ -2,6 +2,7 @@
 // (docs/results-file.md), or with --json one JSON object per point, keyed as `pdamp run --json`. A file whose
 // run did not finish is shown with a loud INCOMPLETE line and exit code 4, so scripts never take it for a
 // finished result.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "core/Errors.h"
 #include "results/PointJson.h"
@@ -22,22 +23,17 @@ struct ShowOptions {
   bool scenario = false;
 };
 
-ShowOptions parseShow(const std::vector<std::string>& args) {
-  ShowOptions o;
-  for (const std::string& a : args) {
-    if (a == "--json")
-      o.json = true;
-    else if (a == "--scenario")
-      o.scenario = true;
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("pdamp show: unknown option '" + a + "'; allowed: --json, --scenario");
-    else if (o.file.empty())
-      o.file = a;
-    else
-      throw InputError("pdamp show: more than one results file given ('" + o.file + "', '" + a + "')");
-  }
-  if (o.file.empty()) throw InputError("pdamp show: no results file given (usage: pdamp show RESULTS.h5)");
-  return o;
+// Parses the arguments; false when --help was asked for (printed).
+bool parseShow(const std::vector<std::string>& args, ShowOptions& o) {
+  CommandLine cli("pdamp show", "Print a results file: header, status and one row per finished point; exit 4 "
+                                "when its run did not finish.");
+  cli.positional("results", "RESULTS.h5", "the results file of a pdamp run (docs/results-file.md)");
+  cli.flag("--json", o.json, "one JSON object per point on stdout, keyed as pdamp run --json");
+  cli.flag("--scenario", o.scenario, "print the scenario text the run was made from");
+  if (!cli.parse(args)) return false;
+  cli.count(1, 1, "results file", "pdamp show RESULTS.h5");
+  o.file = cli.files()[0];
+  return true;
 }
 
 void printTable(const std::vector<PointRecord>& points) {
@@ -61,7 +57,8 @@ void printTable(const std::vector<PointRecord>& points) {
 } // namespace
 
 int showCommand(const std::vector<std::string>& args) {
-  const ShowOptions o = parseShow(args);
+  ShowOptions o;
+  if (!parseShow(args, o)) return 0;
   const ResultsReader r(o.file);
   const ResultsInfo& info = r.info();
   // Rows are stored in the order points finished; show them in study order.

@@ -1,6 +1,7 @@
 // `pdamp snapshot RESULTS.h5`: a velocity picture of one particle snapshot (like the paper's Fig. 1), drawn
 // by tools/pdamp_plots/snapshot.py with Debian's matplotlib. This file checks the results file and the point
 // first, so that bad input gets pdamp's one-line errors, then runs the script.
+#include "apps/pdamp/CommandLine.h"
 #include "apps/pdamp/Commands.h"
 #include "apps/pdamp/PlotScript.h"
 #include "core/Errors.h"
@@ -40,42 +41,38 @@ std::size_t count(const std::string& flag, const std::string& v) {
   return n;
 }
 
-SnapshotOptions parseSnapshot(const std::vector<std::string>& args) {
-  SnapshotOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("pdamp snapshot: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--point") {
-      o.point = count(a, value());
-    } else if (a == "--crossing") {
-      o.crossing = value();
-      if (o.crossing != "+" && o.crossing != "-")
-        throw InputError("pdamp snapshot: --crossing needs + (x = 0 at +V) or - (x = 0 at -V), got '" +
-                         o.crossing + "'");
-    } else if (a == "--snapshot") {
-      o.snapshot = static_cast<long>(count(a, value()));
-    } else if (a == "--relative" || a == "--absolute" || a == "--both") {
-      o.view = a.substr(2);
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("pdamp snapshot: unknown option '" + a +
-                       "'; allowed: --point K, --crossing +|-, --snapshot M, --relative, --absolute, --both, "
-                       "--out FILE.png");
-    } else if (o.file.empty()) {
-      o.file = a;
-    } else {
-      throw InputError("pdamp snapshot: more than one results file given ('" + o.file + "', '" + a + "')");
-    }
+// Parses the arguments; false when --help was asked for (printed).
+bool parseSnapshot(const std::vector<std::string>& args, SnapshotOptions& o) {
+  CommandLine cli("pdamp snapshot", "A velocity picture of one particle snapshot like the paper's Fig. 1 "
+                                    "(Python matplotlib).");
+  cli.positional("results", "RESULTS.h5", "the results file of a run with --snapshots");
+  std::string point, snapshot;
+  bool relative = false, absolute = false, both = false;
+  cli.value("--point", point, "K", "the point of the file (default 0)");
+  cli.value("--crossing", o.crossing, "+|-",
+            "the last snapshot at an x = 0 crossing at +V or -V (default +)");
+  cli.value("--snapshot", snapshot, "M", "the snapshot by its index instead of a crossing");
+  cli.flag("--relative", relative, "only the velocity relative to the container");
+  cli.flag("--absolute", absolute, "only the absolute velocity");
+  cli.flag("--both", both, "both side by side (the default)");
+  cli.value("--out", o.out, "FILE.png", "the picture (default RESULTS_pointK_plusV.png beside the file)");
+  if (!cli.parse(args)) return false;
+  cli.count(1, 1, "results file", kUsage);
+  o.file = cli.files()[0];
+  const CLI::App& app = cli.app();
+  if (app.count("--point") > 0) o.point = count("--point", point);
+  if (app.count("--crossing") > 0 && o.crossing != "+" && o.crossing != "-")
+    throw InputError("pdamp snapshot: --crossing needs + (x = 0 at +V) or - (x = 0 at -V), got '" +
+                     o.crossing + "'");
+  if (app.count("--snapshot") > 0) o.snapshot = static_cast<long>(count("--snapshot", snapshot));
+  // The last of --relative, --absolute, --both counts, as written.
+  for (const CLI::Option* opt : app.parse_order()) {
+    const std::string name = opt->get_name();
+    if (name == "--relative" || name == "--absolute" || name == "--both") o.view = name.substr(2);
   }
-  if (o.file.empty())
-    throw InputError(std::string("pdamp snapshot: no results file given (usage: ") + kUsage + ")");
   if (!o.crossing.empty() && o.snapshot >= 0)
     throw InputError("pdamp snapshot: give either --crossing or --snapshot, not both");
-  return o;
+  return true;
 }
 
 // Checks what the picture needs, with the errors pdamp gives everywhere else (file, what is allowed).
@@ -114,7 +111,8 @@ std::string defaultOut(const SnapshotOptions& o) {
 } // namespace
 
 int snapshotCommand(const std::vector<std::string>& args) {
-  SnapshotOptions o = parseSnapshot(args);
+  SnapshotOptions o;
+  if (!parseSnapshot(args, o)) return 0;
   checkResults(o);
   if (o.out.empty()) o.out = defaultOut(o);
   std::error_code ec;
