@@ -27,7 +27,7 @@ if(GIT_FOUND)
 endif()
 
 add_executable(pdamp ${PDAMP_APP_SOURCES})
-target_link_libraries(pdamp PRIVATE pdamp_scenarios pdamp_analysis pdamp_results pdamp_engine CLI11::CLI11
+target_link_libraries(pdamp PRIVATE pdamp_scenarios pdamp_analysis pdamp_results pdamp_engine CLI11::CLI11 yaml-cpp
                                     pdamp_warnings)
 target_compile_definitions(pdamp PRIVATE PDAMP_VERSION="${PROJECT_VERSION}" PDAMP_GIT_COMMIT="${PDAMP_GIT_COMMIT}"
                                          PDAMP_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

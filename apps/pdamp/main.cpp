@@ -35,7 +35,7 @@ void usage(std::FILE* out) {
       "  run SCENARIO.yaml [--json] [--set KEY=VALUE]... [--export-state FILE] [--out FILE.h5]\n"
       "      [--series] [--snapshots none|crossings|N] [--threads N] [--fresh]\n"
       "      simulate the scenario's point or study; prints a summary (or JSON lines), saves a results file\n"
-      "  show RESULTS.h5 [--json] [--scenario]\n"
+      "  show RESULTS.h5 [--json] [--csv] [--scenario]\n"
       "      header, status and one row per finished point of a results file (exit 4 if incomplete)\n"
       "  snapshot RESULTS.h5 [--point K] [--crossing +|-] [--snapshot M] [--relative|--absolute|--both]\n"
       "      [--out FILE.png]  velocity picture of a particle snapshot (Python matplotlib)\n"

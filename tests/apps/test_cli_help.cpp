@@ -69,7 +69,7 @@ std::vector<std::string> helpOptions(const std::string& help) {
 const std::vector<std::pair<std::string, std::vector<std::string>>> kCommands{
     {"run",
      {"--json", "--set", "--export-state", "--out", "--series", "--snapshots", "--threads", "--fresh"}},
-    {"show", {"--json", "--scenario"}},
+    {"show", {"--json", "--csv", "--scenario"}},
     {"snapshot", {"--point", "--crossing", "--snapshot", "--relative", "--absolute", "--both", "--out"}},
     {"plot", {"--out-dir", "--format", "--what"}},
     {"design", {"--n-max", "--frequency-hz", "--set", "--results", "--json"}},
