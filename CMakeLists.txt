@@ -52,6 +52,7 @@ add_subdirectory(containers)
 add_subdirectory(analysis)
 add_subdirectory(scenarios)
 add_subdirectory(apps/pdamp)
+add_subdirectory(python)
 
 if(PDAMP_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@
 #include "scenarios/ScenarioLoader.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 
 namespace pdamp {
@@ -22,11 +23,13 @@ bool shapesTheBed(const std::string& overrideText) {
   return false;
 }
 
-} // namespace
+// Loads the scenario with the given overrides (from a file or from text).
+using ScenarioSource = std::function<Scenario(const std::vector<std::string>&)>;
 
-Study loadStudy(const std::string& path, const std::vector<std::string>& overrides) {
+Study expandStudy(const ScenarioSource& load, const std::string& path,
+                  const std::vector<std::string>& overrides) {
   Study study;
-  const Scenario base = loadScenarioFile(path, overrides);
+  const Scenario base = load(overrides);
   study.realisations = base.simulation.realisations;
   study.name = base.name;
   study.text = base.text;
@@ -55,7 +58,7 @@ Study loadStudy(const std::string& path, const std::vector<std::string>& overrid
     }
     StudyCase c;
     try {
-      c.scenario = base.sweep.empty() ? base : loadScenarioFile(path, caseOverrides);
+      c.scenario = base.sweep.empty() ? base : load(caseOverrides);
     } catch (const InputError& e) {
       throw InputError(path, base.sweep.front().line, "sweep",
                        "the case " + label + " is invalid: " + std::string(e.what()));
@@ -84,6 +87,22 @@ Study loadStudy(const std::string& path, const std::vector<std::string>& overrid
     }
   }
   return study;
+}
+
+} // namespace
+
+Study loadStudy(const std::string& path, const std::vector<std::string>& overrides) {
+  return expandStudy([&](const std::vector<std::string>& o) { return loadScenarioFile(path, o); }, path,
+                     overrides);
+}
+
+Study loadStudyText(const std::string& text, const std::string& fileNameForMessages,
+                    const std::string& baseDir, const std::vector<std::string>& overrides) {
+  return expandStudy(
+      [&](const std::vector<std::string>& o) {
+        return loadScenarioText(text, fileNameForMessages, baseDir, o);
+      },
+      fileNameForMessages, overrides);
 }
 
 Scenario itemScenario(const Study& study, const StudyItem& item) {

@@ -35,6 +35,9 @@ struct Study {
 // Loads the scenario (with the command line's overrides) and expands its sweep. Errors in a swept value are
 // reported against the sweep key and its line.
 Study loadStudy(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from scenario text (see loadScenarioText: the name for messages, relative paths against baseDir).
+Study loadStudyText(const std::string& text, const std::string& fileNameForMessages,
+                    const std::string& baseDir, const std::vector<std::string>& overrides = {});
 
 // The scenario of one item: its case's, with the realisation's seed.
 Scenario itemScenario(const Study& study, const StudyItem& item);

@@ -12,6 +12,7 @@ packages=(
   libhdf5-dev         # results files
   libyaml-cpp-dev     # scenario files
   libcli11-dev        # the pdamp command line
+  pybind11-dev python3-dev # the Python module (python/, docs/python.md)
   libgtest-dev        # tests
   libbenchmark-dev    # bench/
   libopenmpi-dev openmpi-bin # mpirun -np K pdamp run (optional at build time; tests use 2 ranks)

@@ -50,3 +50,10 @@ endif()
 add_test(NAME Scripts.ConfigureOrderGivesEachJobItsOptions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_configure_order.sh)
 set_tests_properties(Scripts.ConfigureOrderGivesEachJobItsOptions PROPERTIES LABELS scripts)
+# tests/python runs the Python module (python/) against the pdamp program, docs/python.md's example included.
+if(TARGET pdamp_python AND TARGET pdamp)
+  add_test(NAME Python.ModuleAgainstTheProgram
+           COMMAND ${PDAMP_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python_module.py
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(Python.ModuleAgainstTheProgram PROPERTIES LABELS python)
+endif()
