@@ -4,6 +4,7 @@
 #include "python/Bindings.h"
 
 #include "core/Errors.h"
+#include "results/FileLayout.h"
 #include "results/PointFields.h"
 #include "results/PointJson.h"
 #include "results/ResultsReader.h"
@@ -90,16 +91,19 @@ py::object column(const Results& r, const std::string& name) {
       f.member);
 }
 
+// Under the names of the results file's datasets (results/FileLayout.h), as in h5py.
 py::dict seriesDict(const PointSeries& s) {
   py::dict d;
-  d["t"] = toArray(s.t);
-  d["container_force"] = toArray(s.containerForce);
-  d["container_velocity"] = toArray(s.containerVelocity);
-  d["container_acceleration"] = toArray(s.containerAcceleration);
-  d["container_work"] = toArray(s.containerWork);
-  d["normal_dissipation"] = toArray(s.normalDissipation);
-  d["friction_dissipation"] = toArray(s.frictionDissipation);
-  d["kinetic_energy"] = toArray(s.kineticEnergy);
+  for (const SeriesColumn& c : kSeriesColumns) d[c.name] = toArray(s.*c.member);
+  return d;
+}
+
+py::dict snapshotDict(const ParticleSnapshot& s) {
+  py::dict d;
+  d["time_s"] = s.time;
+  d["radius_m"] = toArray(s.radius);
+  for (const auto& a : kSnapshotVectors) d[a.name] = toArray(s.*a.member);
+  for (const auto& a : kSnapshotScalars) d[a.name] = toArray(s.*a.member);
   return d;
 }
 
@@ -196,21 +200,14 @@ void bindResults(py::module_& m) {
             return seriesDict(reader.series(fileRow(reader, p)));
           },
           py::arg("k"),
-          "The measured window's time series of point k as numpy arrays (t, container_force, ...).")
+          "The measured window's time series of point k as numpy arrays, named as in the results file.")
       .def(
           "snapshot",
           [](const Results& r, std::size_t k, std::size_t index) {
             if (r.path.empty())
               throw InputError("snapshots are read from results files (pdamp.read_results)");
             const ResultsReader reader(r.path);
-            const ParticleSnapshot s = reader.snapshot(fileRow(reader, at(r, k)), index);
-            py::dict d;
-            d["time"] = s.time;
-            d["position"] = toArray(s.position);
-            d["radius"] = toArray(s.radius);
-            d["velocity"] = toArray(s.velocity);
-            d["relative_velocity"] = toArray(s.relativeVelocity);
-            return d;
+            return snapshotDict(reader.snapshot(fileRow(reader, at(r, k)), index));
           },
           py::arg("k"), py::arg("m"), "Particle snapshot m of point k (lab frame) as numpy arrays.")
       .def_property_readonly("info",

@@ -104,18 +104,22 @@ class Module(unittest.TestCase):
         r = pdamp.run(s, series=True)
         series = r.series(0)
         with tempfile.TemporaryDirectory() as tmp:
-            lines, h5 = cli(["run", BASELINE, "--json", "--series"] + sets(SHORT), tmp)
+            lines, h5 = cli(["run", BASELINE, "--json", "--series", "--snapshots", "crossings"] + sets(SHORT), tmp)
             self.assertEqual(lines[0]["eta_star"], json.loads(r[0].json())["eta_star"])
             stored = pdamp.read_results(h5).series(0)
+            snapshot = pdamp.read_results(h5).snapshot(0, 0)  # the bed at the window's first x = 0 crossing
+            self.assertEqual(snapshot["position_m"].shape, (20, 3))
+            np.testing.assert_array_equal(snapshot["radius_m"], np.full(20, 0.005))
+            self.assertTrue(np.all(np.abs(snapshot["position_m"]) < 0.02))  # inside the 4 cm cube
             with h5py.File(h5, "r") as f:
                 np.testing.assert_array_equal(f["points"]["eta_star"][:], r.array("eta_star"))
-        self.assertGreater(len(series["t"]), 100)
+        self.assertGreater(len(series["t_s"]), 100)
         for name, values in series.items():
             np.testing.assert_array_equal(values, stored[name], name)
         # Over the window the cumulative normal dissipation grows by the point's per-cycle share times its
         # measured periods; 1 % covers the last steps a sample every 10th step may leave out.
         periods = 6 - 2
-        grown = series["normal_dissipation"][-1] - series["normal_dissipation"][0]
+        grown = series["dissipation_normal_J"][-1] - series["dissipation_normal_J"][0]
         self.assertAlmostEqual(grown, periods * r[0].dissipation_normal_J, delta=1e-2 * grown)
 
     def test_a_dict_with_overrides_is_the_file_with_the_same_overrides(self):
