@@ -2,6 +2,8 @@
 // its repository; `pdamp COMMAND --help` (and `pdamp help COMMAND`) prints a described line per option and
 // exits 0; the general usage lists every command and every option the commands accept; bad arguments are
 // input errors (exit 2) naming the command, the argument and what is allowed.
+#include "results/ResultsReader.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -176,6 +178,39 @@ TEST(CliHelp, BadArgumentsAreInputErrorsNamingTheArgumentAndWhatIsAllowed) {
     EXPECT_EQ(o.exitCode, 2) << o.err;
     EXPECT_NE(o.err.find(c.fragment), std::string::npos) << o.err;
   }
+}
+
+// --series and --snapshots are shorthands for output keys, applied in command-line order with --set: the
+// later of two contradicting ones wins, as before the parser was CLI11's.
+TEST(CliHelp, OutputShorthandsAndSetOverridesApplyInCommandLineOrder) {
+  const std::string scenario = kSource + "/scenarios/baseline.yaml";
+  const std::string out =
+      std::string(PDAMP_BINARY_DIR) + "/test-cli-help-order-" + std::to_string(::getpid()) + ".h5";
+  const std::string shortRun = " --set particles.0.count=8 --set simulation.periods=3 --set "
+                               "simulation.discard_periods=1 --out " +
+                               out;
+  struct Case {
+    std::string args;
+    bool series;
+    std::size_t snapshots;
+  };
+  const std::vector<Case> cases{
+      {"--set output.series=false --series", true, 0},
+      {"--series --set output.series=false", false, 0},
+      {"--snapshots crossings --set output.snapshots=none", false, 0},
+      {"--set output.snapshots=none --snapshots crossings", false, 4}, // 2 periods x 2 crossings
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const Outcome o = pdamp("run " + scenario + shortRun + " " + c.args);
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    const ResultsReader r(out);
+    ASSERT_EQ(r.points().size(), 1u);
+    EXPECT_EQ(r.hasSeries(0), c.series);
+    EXPECT_EQ(r.snapshotCount(0), c.snapshots);
+  }
+  std::remove(out.c_str());
+  std::remove((out.substr(0, out.size() - 3) + ".xdmf").c_str());
 }
 
 } // namespace
