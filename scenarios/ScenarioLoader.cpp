@@ -4,6 +4,7 @@
 
 #include "core/Errors.h"
 #include "scenarios/loader/Sections.h"
+#include "scenarios/loader/YamlDocument.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -125,6 +126,7 @@ Scenario readScenario(const YamlReader& in, const YAML::Node& rootNode) {
   s.materials = loader::readMaterials(in, in.require(root, "materials"));
   s.container = loader::readContainer(in, in.require(root, "container"), s.materials);
   s.particles = loader::readParticles(in, in.require(root, "particles"), s.materials);
+  loader::checkContainerScale(in, in.require(root, "container"), s.container, s.particles);
   if (auto e = in.find(root, "contact")) s.contact = loader::readContact(in, *e, s.materials);
   s.points = loader::readExcitationPoints(in, in.require(root, "excitation"));
   s.excitation = s.points.front();
@@ -141,21 +143,7 @@ Scenario readScenario(const YamlReader& in, const YAML::Node& rootNode) {
 Scenario loadScenarioText(const std::string& text, const std::string& fileNameForMessages,
                           const std::string& baseDir, const std::vector<std::string>& overrides) {
   const std::string& file = fileNameForMessages;
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-    throw InputError(
-        file, 0, "",
-        "the scenario is empty; required keys: name, container, particles, materials, excitation");
-  if (docs.size() > 1)
-    throw InputError(file, lineOf(docs[1]), "",
-                     "a scenario file holds one YAML document, found " + std::to_string(docs.size()) +
-                         " (remove the extra '---')");
-  YAML::Node root = docs[0];
+  YAML::Node root = loader::loadSingleDocument(text, file);
 
   try {
     std::vector<Override> applied;
