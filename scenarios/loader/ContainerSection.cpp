@@ -3,7 +3,10 @@
 
 #include "containers/Container.h"
 #include "containers/Orientation.h"
+#include "containers/SizePlausibility.h"
+#include "scenarios/loader/Plausible.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pdamp::loader {
@@ -12,8 +15,12 @@ namespace {
 CylinderSpec cylinder(const YamlReader& in, const Entry& e) {
   in.requireMap(e, {"radius", "height", "cap_offset", "axis"});
   CylinderSpec c;
-  c.radius = in.number(in.require(e, "radius"), "a number > 0 [m]", [](double x) { return x > 0; });
-  c.height = in.number(in.require(e, "height"), "a number > 0 [m]", [](double x) { return x > 0; });
+  c.radius = in.magnitude(
+      in.require(e, "radius"), "a number > 0 [m]", [](double x) { return x > 0; }, "a container length",
+      kContainerLength);
+  c.height = in.magnitude(
+      in.require(e, "height"), "a number > 0 [m]", [](double x) { return x > 0; }, "a container length",
+      kContainerLength);
   if (auto o = in.find(e, "cap_offset")) {
     c.capOffset = in.number(*o, "a number [m] (+ screws the cap out, - in)", [](double) { return true; });
     if (c.height + c.capOffset <= 0.0)
@@ -103,9 +110,14 @@ ContainerSpec readContainer(const YamlReader& in, const Entry& e, const Material
   if (c.shape == "box") {
     refuse(cyl, "a box takes size: [x, y, z]");
     refuse(mesh, "a box takes size: [x, y, z]");
-    if (size)
+    if (size) {
       c.size = in.vec3(*size, "a number > 0 [m]", [](double x) { return x > 0; });
-    else
+      for (int i = 0; i < 3; ++i) {
+        const YAML::Node item = size->node[static_cast<std::size_t>(i)];
+        in.checkRange(Entry{item, join(size->key, std::to_string(i)), lineOf(item)}, c.size[i],
+                      "a container length", kContainerLength);
+      }
+    } else
       in.fail(e.line, join(e.key, "size"),
               "required key 'size' is missing (shape box: inner edge lengths [x, y, z] in m)");
   } else if (c.shape == "cylinder") {
@@ -140,6 +152,23 @@ ContainerSpec readContainer(const YamlReader& in, const Entry& e, const Material
   if (auto m = in.find(e, "mass"))
     c.mass = in.number(*m, "a number >= 0 [kg]", [](double x) { return x >= 0; });
   return c;
+}
+
+void checkContainerScale(const YamlReader& in, const Entry& e, const ContainerSpec& c,
+                         const std::vector<ParticleGroupSpec>& particles) {
+  if (c.shape != "box" && c.shape != "cylinder") return; // a mesh's size is checked at import
+  double maxRadius = 0.0;
+  for (const ParticleGroupSpec& p : particles) maxRadius = std::max(maxRadius, p.radius);
+  Vec3 extent = c.size;
+  if (c.shape == "cylinder") {
+    extent = Vec3::Constant(2.0 * c.cylinder.radius);
+    extent[c.cylinder.axis] = c.cylinder.height + c.cylinder.capOffset;
+  }
+  const std::string why = containerScaleProblem(c.shape, extent, maxRadius);
+  if (why.empty()) return;
+  const std::optional<Entry> at = in.find(e, c.shape == "box" ? "size" : "cylinder");
+  if (at) in.failValue(*at, why);
+  in.fail(e.line, e.key, why);
 }
 
 } // namespace pdamp::loader

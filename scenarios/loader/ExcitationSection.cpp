@@ -2,6 +2,7 @@
 #include "scenarios/loader/Sections.h"
 
 #include "core/Harmonic.h"
+#include "scenarios/loader/Plausible.h"
 
 #include <cctype>
 #include <cmath>
@@ -24,29 +25,36 @@ ExcitationSpec excitationPoint(const Vec3& direction, double hz, double gamma, d
 
 // One point written out: {frequency_hz, gamma | amplitude_m}.
 ExcitationSpec excitation(const YamlReader& in, const Entry& e, const Vec3& direction) {
-  const double hz =
-      in.number(in.require(e, "frequency_hz"), "a number > 0 [Hz]", [](double v) { return v > 0; });
+  const double hz = in.magnitude(
+      in.require(e, "frequency_hz"), "a number > 0 [Hz]", [](double v) { return v > 0; }, "a frequency",
+      kFrequency);
   const std::optional<Entry> gamma = in.find(e, "gamma");
   const std::optional<Entry> amplitude = in.find(e, "amplitude_m");
   if (gamma && amplitude) in.fail(e.line, e.key, "gamma and amplitude_m are both given; give exactly one");
   if (!gamma && !amplitude)
     in.fail(e.line, e.key, "needs exactly one of gamma (> 0) or amplitude_m (> 0) [m]; neither is given");
   if (gamma)
-    return excitationPoint(direction, hz, in.number(*gamma, "a number > 0", [](double v) { return v > 0; }),
+    return excitationPoint(direction, hz,
+                           in.magnitude(
+                               *gamma, "a number > 0", [](double v) { return v > 0; }, "Gamma", kGamma),
                            0.0);
-  return excitationPoint(direction, hz, 0.0,
-                         in.number(*amplitude, "a number > 0 [m]", [](double v) { return v > 0; }));
+  return excitationPoint(
+      direction, hz, 0.0,
+      in.magnitude(
+          *amplitude, "a number > 0 [m]", [](double v) { return v > 0; }, "an amplitude", kAmplitude));
 }
 
 // A grid axis: {from, to, count, spacing: log | linear} or an explicit list of values.
-std::vector<double> gridAxis(const YamlReader& in, const Entry& e, const std::string& what) {
+std::vector<double> gridAxis(const YamlReader& in, const Entry& e, const std::string& what,
+                             std::string_view quantity, const Range& range) {
   auto positive = [](double v) { return v > 0; };
   std::vector<double> out;
   if (e.node.IsSequence()) {
     if (e.node.size() == 0) in.failValue(e, "is an empty list: a grid axis needs at least one value");
     for (std::size_t i = 0; i < e.node.size(); ++i) {
       const YAML::Node item = e.node[i];
-      out.push_back(in.number(Entry{item, join(e.key, std::to_string(i)), lineOf(item)}, what, positive));
+      out.push_back(in.magnitude(Entry{item, join(e.key, std::to_string(i)), lineOf(item)}, what, positive,
+                                 quantity, range));
     }
     return out;
   }
@@ -54,9 +62,9 @@ std::vector<double> gridAxis(const YamlReader& in, const Entry& e, const std::st
     in.failValue(e, "must be {from, to, count, spacing: log | linear} or a list of values, got " +
                         describe(e.node));
   in.requireMap(e, {"from", "to", "count", "spacing"});
-  const double from = in.number(in.require(e, "from"), what, positive);
+  const double from = in.magnitude(in.require(e, "from"), what, positive, quantity, range);
   const Entry toEntry = in.require(e, "to");
-  const double to = in.number(toEntry, what, positive);
+  const double to = in.magnitude(toEntry, what, positive, quantity, range);
   if (to < from)
     in.failValue(toEntry, "must not be below from (" + describe(in.require(e, "from").node) + ")");
   const Entry countEntry = in.require(e, "count");
@@ -126,12 +134,15 @@ std::vector<ExcitationSpec> readExcitationPoints(const YamlReader& in, const Ent
     out.push_back(excitation(in, e, direction));
   } else if (grid) {
     in.requireMap(*grid, {"frequency_hz", "gamma", "amplitude_m"});
-    const std::vector<double> f = gridAxis(in, in.require(*grid, "frequency_hz"), "a frequency > 0 [Hz]");
+    const std::vector<double> f =
+        gridAxis(in, in.require(*grid, "frequency_hz"), "a frequency > 0 [Hz]", "a frequency", kFrequency);
     const auto g = in.find(*grid, "gamma");
     const auto a = in.find(*grid, "amplitude_m");
     if ((g ? 1 : 0) + (a ? 1 : 0) != 1)
       in.fail(grid->line, grid->key, "needs exactly one of gamma or amplitude_m beside frequency_hz");
-    const std::vector<double> second = gridAxis(in, g ? *g : *a, g ? "a Gamma > 0" : "an amplitude > 0 [m]");
+    const std::vector<double> second =
+        g ? gridAxis(in, *g, "a Gamma > 0", "Gamma", kGamma)
+          : gridAxis(in, *a, "an amplitude > 0 [m]", "an amplitude", kAmplitude);
     for (double v : second)
       for (double hz : f) out.push_back(excitationPoint(direction, hz, g ? v : 0.0, g ? 0.0 : v));
   } else {

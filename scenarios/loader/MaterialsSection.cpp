@@ -1,6 +1,8 @@
 // `materials:` and `particles:`, and the material names the other sections refer to.
 #include "scenarios/loader/Sections.h"
 
+#include "scenarios/loader/Plausible.h"
+
 namespace pdamp::loader {
 
 std::string readMaterialName(const YamlReader& in, const Entry& e, const MaterialMap& materials) {
@@ -28,10 +30,12 @@ MaterialMap readMaterials(const YamlReader& in, const Entry& e) {
     in.requireMap(m, {"density", "youngs_modulus", "poisson_ratio"});
     Material mat;
     mat.name = name;
-    mat.density =
-        in.number(in.require(m, "density"), "a number > 0 [kg/m^3]", [](double x) { return x > 0; });
-    mat.youngsModulus =
-        in.number(in.require(m, "youngs_modulus"), "a number > 0 [Pa]", [](double x) { return x > 0; });
+    mat.density = in.magnitude(
+        in.require(m, "density"), "a number > 0 [kg/m^3]", [](double x) { return x > 0; }, "a density",
+        kDensity);
+    mat.youngsModulus = in.magnitude(
+        in.require(m, "youngs_modulus"), "a number > 0 [Pa]", [](double x) { return x > 0; },
+        "a Young's modulus", kYoungsModulus);
     // Isotropic elasticity needs -1 < nu < 0.5; at 0.5 the contact modulus E/(1 - nu^2) stays finite but
     // the material is incompressible, which no DEM grain is.
     mat.poissonRatio = in.number(in.require(m, "poisson_ratio"), "a number in (-1, 0.5)",
@@ -53,7 +57,9 @@ std::vector<ParticleGroupSpec> readParticles(const YamlReader& in, const Entry& 
     in.requireMap(g, {"count", "radius", "material"});
     ParticleGroupSpec p;
     p.count = in.integer(in.require(g, "count"), "an integer >= 1", [](long long x) { return x >= 1; });
-    p.radius = in.number(in.require(g, "radius"), "a number > 0 [m]", [](double x) { return x > 0; });
+    p.radius = in.magnitude(
+        in.require(g, "radius"), "a number > 0 [m]", [](double x) { return x > 0; }, "a particle radius",
+        kParticleRadius);
     p.material = readMaterialName(in, in.require(g, "material"), materials);
     out.push_back(p);
   }

@@ -21,6 +21,9 @@ std::vector<ParticleGroupSpec> readParticles(const YamlReader& in, const Entry& 
                                              const MaterialMap& materials);
 
 ContainerSpec readContainer(const YamlReader& in, const Entry& e, const MaterialMap& materials);
+// A box or cylinder whose size is implausible for the particles (a size in mm, say) is refused at its key.
+void checkContainerScale(const YamlReader& in, const Entry& e, const ContainerSpec& c,
+                         const std::vector<ParticleGroupSpec>& particles);
 ContactSpec readContact(const YamlReader& in, const Entry& e, const MaterialMap& mats);
 
 // excitation: every point, in grid order (frequency fastest); sweep: the study's axes.

@@ -1,6 +1,8 @@
 // `simulation:`: periods, integrator, container path, time step, seed, realisations and threads.
 #include "scenarios/loader/Sections.h"
 
+#include "scenarios/loader/Plausible.h"
+
 #include <limits>
 
 namespace pdamp::loader {
@@ -42,8 +44,9 @@ SimulationSpec readSimulation(const YamlReader& in, const Entry& e) {
           in.number(in.require(*dt, "steps_per_contact"), "a number >= 1 (steps per Hertz contact time t_c)",
                     [](double x) { return x >= 1; });
     } else {
-      s.dt = in.number(*dt, "'auto', {steps_per_contact: N} or a number > 0 [s]",
-                       [](double x) { return x > 0; });
+      s.dt = in.magnitude(
+          *dt, "'auto', {steps_per_contact: N} or a number > 0 [s]", [](double x) { return x > 0; },
+          "a time step", kTimeStep);
     }
   }
   if (auto t = in.find(e, "threads")) {

@@ -1,6 +1,7 @@
 #include "scenarios/loader/YamlReader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <set>
@@ -149,6 +150,32 @@ double YamlReader::number(const Entry& e, std::string_view what, bool (*ok)(doub
   const std::optional<double> v = parseDouble(e.node);
   if (!v || !ok(*v)) failValue(e, "must be " + std::string(what) + ", got " + describe(e.node));
   return *v;
+}
+
+namespace {
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+} // namespace
+
+double YamlReader::magnitude(const Entry& e, std::string_view what, bool (*ok)(double),
+                             std::string_view quantity, const Range& range) const {
+  const double v = number(e, what, ok);
+  checkRange(e, v, quantity, range);
+  return v;
+}
+
+void YamlReader::checkRange(const Entry& e, double value, std::string_view quantity,
+                            const Range& range) const {
+  if (value >= range.lo && value <= range.hi) return;
+  const std::string unit = *range.unit ? std::string(" ") + range.unit : std::string();
+  failValue(e, "is outside the plausible range of " + std::string(quantity) + "; allowed: [" +
+                   formatNumber(range.lo) + ", " + formatNumber(range.hi) + "]" + unit + ", got " +
+                   describe(e.node));
 }
 
 int YamlReader::integer(const Entry& e, std::string_view what, bool (*ok)(long long)) const {

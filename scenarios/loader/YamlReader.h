@@ -75,6 +75,15 @@ void emitNode(YAML::Emitter& out, const YAML::Node& node);
 // A YAML value as one line of flow text (for an override and a case label).
 std::string flowText(const YAML::Node& node);
 
+// The plausible range of a physical magnitude, [lo, hi] in `unit`. Values outside it are typing or unit
+// mistakes (a radius of 1e-300 m, 1e300 Hz), not designs, and would otherwise hang a run or exhaust memory
+// long before any check downstream sees them. The ranges are in scenarios/loader/Plausible.h.
+struct Range {
+  double lo;
+  double hi;
+  const char* unit; // "" for a pure number
+};
+
 // Reads values out of the tree; every method either returns a valid value or throws.
 class YamlReader {
 public:
@@ -93,6 +102,12 @@ public:
   // Scalars checked by `ok`; `what` names the allowed values in the message ("a number > 0 [m]").
   double number(const Entry& e, std::string_view what, bool (*ok)(double)) const;
   int integer(const Entry& e, std::string_view what, bool (*ok)(long long)) const;
+  // A number (checked by `ok`, as number()) that must also lie inside `range`; `quantity` names it in the
+  // message ("a particle radius").
+  double magnitude(const Entry& e, std::string_view what, bool (*ok)(double), std::string_view quantity,
+                   const Range& range) const;
+  // Refuses a value read from `e` that lies outside `range`, with the range in the message.
+  void checkRange(const Entry& e, double value, std::string_view quantity, const Range& range) const;
   std::string text(const Entry& e) const; // a non-empty string
   // One of the allowed names.
   std::string choice(const Entry& e, std::initializer_list<std::string_view> allowed) const;
