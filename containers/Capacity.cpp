@@ -1,5 +1,6 @@
 #include "containers/Capacity.h"
 
+#include "containers/SizePlausibility.h"
 #include "geometry/LatticeFill.h"
 
 namespace pdamp {
@@ -8,6 +9,7 @@ int capacity(const Container& container, double radius, const Vec3& down) {
   int n = 0;
   for (const FillRegion& r : container.fillRegions(down)) {
     const Aabb b = r.walls.bounds();
+    checkLatticeSize(b, radius); // before the lattice allocates anything
     const ContainerWalls& walls = r.walls;
     // A box region is its bounds: every lattice site fits, no test needed.
     SiteFilter keep;

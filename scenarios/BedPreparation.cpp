@@ -308,7 +308,11 @@ PreparedBed prepareBed(const Scenario& s, const ModelSetup& m) {
   // gravity; the bed settles under the real gravity afterwards either way.
   const Vec3 down = s.initialState.fillDirection ? *s.initialState.fillDirection : downDirection(gravity);
   PreparedBed bed;
-  bed.capacity = capacity(*m.container, m.maxRadius, down);
+  try {
+    bed.capacity = capacity(*m.container, m.maxRadius, down);
+  } catch (const InputError& e) {
+    throw InputError(s.sourceFile, 0, "container", e.what()); // a lattice too large: name the scenario
+  }
   if (n > bed.capacity) {
     char buf[320];
     std::snprintf(
