@@ -156,6 +156,24 @@ void checkSize(const std::string& path, double diagonalMetres, LengthUnit units,
   refuse(path, msg.str(), "units");
 }
 
+// A container is one cavity: one outer wall and the inserts inside it. Many closed surfaces are refused
+// before their nesting is worked out (that costs up to components x triangles), and so are several
+// surfaces side by side, which would be separate cavities taken for one container.
+void checkCavityCount(const std::string& path, const TriangleMesh& mesh, const MeshTopology& topo) {
+  const int nc = topo.componentCount();
+  if (nc > kMaxMeshComponents)
+    refuse(path, "the mesh holds " + std::to_string(nc) +
+                     " separate closed surfaces; a container is one cavity with at most " +
+                     std::to_string(kMaxMeshComponents - 1) +
+                     " inserts inside it. Is it a mesh of the particles or of a solid part?");
+  const std::vector<int> depth = nestingDepths(mesh, topo);
+  const int outer = static_cast<int>(std::count(depth.begin(), depth.end(), 0));
+  if (outer > 1)
+    refuse(path, "the mesh holds " + std::to_string(outer) +
+                     " separate cavities (closed surfaces not inside one another); a container is one "
+                     "cavity: keep one outer wall and put the others in scenarios of their own");
+}
+
 } // namespace
 
 ImportedMesh importMesh(const std::string& path, const MeshImportOptions& options) {
@@ -210,8 +228,8 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
           }
         }
         msg << topo.boundaryEdgeCount() << (topo.boundaryEdgeCount() == 1 ? " edge belongs" : " edges belong")
-            << " to one triangle only (holes), e.g. the edge from "
-            << formatPoint(mesh.vertex(open->v0)) << " to " << formatPoint(mesh.vertex(open->v1));
+            << " to one triangle only (holes), e.g. the edge from " << formatPoint(mesh.vertex(open->v0))
+            << " to " << formatPoint(mesh.vertex(open->v1));
       }
       if (topo.nonManifoldEdgeCount() > 0) {
         msg << (topo.boundaryEdgeCount() > 0 ? "; " : "") << topo.nonManifoldEdgeCount()
@@ -246,16 +264,16 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
   }
   {
     const MeshTopology topo(mesh);
+    checkCavityCount(path, mesh, topo);
     const std::vector<int> flipped = orientIntoCavity(mesh, topo);
+    // After the flip an outer wall faces into its own volume (< 0), an insert out of its own (> 0).
+    const Vec3 o = mesh.boundingBox().centre();
+    std::vector<double> volume(static_cast<std::size_t>(topo.componentCount()), 0.0);
+    for (int t = 0; t < mesh.triangleCount(); ++t)
+      volume[topo.componentOf(t)] +=
+          (mesh.corner(t, 0) - o).dot((mesh.corner(t, 1) - o).cross(mesh.corner(t, 2) - o));
     for (int c : flipped) {
-      // After the flip an outer wall faces into its own volume (< 0), an insert out of its own (> 0).
-      const Vec3 o = mesh.boundingBox().centre();
-      double volume = 0;
-      for (int t = 0; t < mesh.triangleCount(); ++t) {
-        if (topo.componentOf(t) != c) continue;
-        volume += (mesh.corner(t, 0) - o).dot((mesh.corner(t, 1) - o).cross(mesh.corner(t, 2) - o));
-      }
-      if (volume < 0) {
+      if (volume[c] < 0) {
         rep.flippedIntoCavity = true;
       } else {
         ++rep.flippedInserts;

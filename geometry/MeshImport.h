@@ -15,7 +15,9 @@
 //   6. orientation: inconsistent winding is fixed by propagation across edges (a closed manifold surface has
 //      exactly one consistent orientation per component), with a note giving the count, or refused if
 //      inconsistentOrientation = Refuse or if no consistent orientation exists ("inconsistent normals");
-//   7. cavity side (orientIntoCavity): a surface whose normals point out of the cavity, as a CAD export of
+//   7. one cavity: more than kMaxMeshComponents closed surfaces, or more than one outer wall (surfaces side
+//      by side, not nested), are refused;
+//   8. cavity side (orientIntoCavity): a surface whose normals point out of the cavity, as a CAD export of
 //      the cavity as a solid has them, is flipped with a note; inserts nested inside are made to face out of
 //      themselves, into the cavity.
 #include "core/Vec3.h"
@@ -67,5 +69,8 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
 // The plausible container size the import checks: bounding-box diagonal in [kMinDiagonal, kMaxDiagonal].
 inline constexpr double kMinMeshDiagonal = 1e-3; // [m]
 inline constexpr double kMaxMeshDiagonal = 10.0; // [m]
+// At most this many closed surfaces (one outer wall and its inserts): the nesting test costs up to
+// components x triangles winding-number terms.
+inline constexpr int kMaxMeshComponents = 256;
 
 } // namespace pdamp

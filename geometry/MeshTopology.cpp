@@ -369,31 +369,52 @@ double windingNumber(const TriangleMesh& mesh, std::span<const int> triangles, c
   return sum / (4.0 * std::numbers::pi);
 }
 
-std::vector<int> orientIntoCavity(TriangleMesh& mesh, const MeshTopology& topology) {
+std::vector<int> nestingDepths(const TriangleMesh& mesh, const MeshTopology& topology) {
   const int nc = topology.componentCount();
   std::vector<std::vector<int>> members(static_cast<std::size_t>(nc));
   for (int t = 0; t < mesh.triangleCount(); ++t) members[topology.componentOf(t)].push_back(t);
-  const Vec3 o = mesh.boundingBox().centre();
-  std::vector<int> flipped;
+  std::vector<Aabb> bounds(static_cast<std::size_t>(nc));
+  std::vector<Vec3> probes(static_cast<std::size_t>(nc));
   for (int c = 0; c < nc; ++c) {
-    double volume = 0;
     int largest = members[c].front();
     for (int t : members[c]) {
-      const Vec3 a = mesh.corner(t, 0) - o, b = mesh.corner(t, 1) - o, cc = mesh.corner(t, 2) - o;
-      volume += a.dot(b.cross(cc)) / 6.0;
+      for (int k = 0; k < 3; ++k) bounds[c].extend(mesh.corner(t, k));
       if (mesh.area(t) > mesh.area(largest)) largest = t;
     }
-    // Nesting depth: how many other components enclose this one (tested at its largest triangle's centroid).
-    const Vec3 probe = (mesh.corner(largest, 0) + mesh.corner(largest, 1) + mesh.corner(largest, 2)) / 3.0;
-    int depth = 0;
+    probes[c] = (mesh.corner(largest, 0) + mesh.corner(largest, 1) + mesh.corner(largest, 2)) / 3.0;
+  }
+  // A closed surface encloses only points inside its bounding box, so the winding number (the costly part,
+  // linear in the surface's triangles) is evaluated only for the components whose box holds the probe:
+  // disjoint components cost one box test per pair instead of a pass over every triangle.
+  std::vector<int> depth(static_cast<std::size_t>(nc), 0);
+  for (int c = 0; c < nc; ++c) {
     for (int d = 0; d < nc; ++d) {
-      if (d != c && std::abs(windingNumber(mesh, members[d], probe)) > 0.5) ++depth;
+      if (d == c || !bounds[d].contains(probes[c])) continue;
+      if (std::abs(windingNumber(mesh, members[d], probes[c])) > 0.5) ++depth[c];
     }
-    const bool wantPositive = depth % 2 == 1; // an insert faces out of its own volume
-    if ((volume > 0) != wantPositive) {
-      for (int t : members[c]) mesh.flipTriangle(t);
-      flipped.push_back(c);
-    }
+  }
+  return depth;
+}
+
+std::vector<int> orientIntoCavity(TriangleMesh& mesh, const MeshTopology& topology) {
+  const int nc = topology.componentCount();
+  const std::vector<int> depth = nestingDepths(mesh, topology);
+  const Vec3 o = mesh.boundingBox().centre();
+  std::vector<double> volume(static_cast<std::size_t>(nc), 0.0);
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    const Vec3 a = mesh.corner(t, 0) - o, b = mesh.corner(t, 1) - o, cc = mesh.corner(t, 2) - o;
+    volume[topology.componentOf(t)] += a.dot(b.cross(cc)) / 6.0;
+  }
+  std::vector<int> flipped;
+  for (int c = 0; c < nc; ++c) {
+    const bool wantPositive = depth[c] % 2 == 1; // an insert faces out of its own volume
+    if ((volume[c] > 0) != wantPositive) flipped.push_back(c);
+  }
+  if (!flipped.empty()) {
+    std::vector<char> flip(static_cast<std::size_t>(nc), 0);
+    for (int c : flipped) flip[c] = 1;
+    for (int t = 0; t < mesh.triangleCount(); ++t)
+      if (flip[topology.componentOf(t)]) mesh.flipTriangle(t);
   }
   return flipped;
 }

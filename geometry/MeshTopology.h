@@ -140,6 +140,10 @@ OrientationFix makeOrientationConsistent(TriangleMesh& mesh, const MeshTopology&
 // must face out of it (signed volume > 0). Nesting is decided by the generalised winding number. Flips
 // whole components that break the rule and returns their ids (componentOf numbering).
 std::vector<int> orientIntoCavity(TriangleMesh& mesh, const MeshTopology& topology);
+// For each component (componentOf numbering), how many other components enclose it, tested at the centroid
+// of its largest triangle. Costs one bounding-box test per pair of components plus a winding number only
+// where a box holds the probe.
+std::vector<int> nestingDepths(const TriangleMesh& mesh, const MeshTopology& topology);
 
 // Generalised winding number of the closed triangles `triangles` of `mesh` about point p: +-1 inside, 0
 // outside (sign + when the normals point outwards). Van Oosterom & Strackee's solid angle per triangle.
