@@ -6,7 +6,13 @@
 #include "results/PointsTable.h"
 #include "results/ResultsReader.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h> // fsync
+
+#include <cerrno>
+#include <cstring>
 
 #include <ctime>
 #include <filesystem>
@@ -33,8 +39,62 @@ std::string utcNow() {
 
 } // namespace
 
+// One writer per results file, across processes: an exclusive flock on "NAME.h5.lock" beside it, taken
+// before the file is touched and held until the writer is destroyed. The lock file is removed while still
+// locked; a writer that locked a file someone else had just removed sees that its inode is no longer the
+// one at the path and tries again, so two writers can never both hold "the" lock.
+class WriterLock {
+public:
+  explicit WriterLock(const std::string& resultsPath) : path_(resultsPath + ".lock") {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd_ < 0)
+        throw InputError(resultsPath, 0, "",
+                         "cannot create the lock file " + path_ + ": " + std::strerror(errno) +
+                             " (is the results folder writable?)");
+      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        char pid[32] = {};
+        const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+        ::close(fd_);
+        fd_ = -1;
+        throw InputError(
+            resultsPath, 0, "",
+            "another pdamp run" +
+                (n > 0 ? " (process " + std::string(pid, static_cast<std::size_t>(n)) + ")" : std::string()) +
+                " is writing this results file; wait for it to end, or give --out NEW.h5");
+      }
+      struct stat held {
+      }, named{};
+      if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+          held.st_dev == named.st_dev) {
+        const std::string pid = std::to_string(::getpid());
+        if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+          // The pid is only for the other run's message; the lock holds without it.
+        }
+        return;
+      }
+      ::close(fd_); // locked a lock file that was removed meanwhile: take the new one
+      fd_ = -1;
+    }
+    throw InputError(resultsPath, 0, "", "cannot take the lock " + path_ + ": it keeps being replaced");
+  }
+  ~WriterLock() {
+    if (fd_ < 0) return;
+    ::unlink(path_.c_str());
+    ::close(fd_);
+  }
+  WriterLock(const WriterLock&) = delete;
+  WriterLock& operator=(const WriterLock&) = delete;
+
+private:
+  std::string path_;
+  int fd_ = -1;
+};
+
 struct ResultsWriter::Impl {
-  std::string path;
+  std::optional<WriterLock> lock; // first member set, last destroyed
+  std::string path;               // the file being written
+  std::string finalPath;          // where it ends: path itself, or the complete file it replaces at finish()
   Hid file, points;
   std::optional<PointsTableWriter> table;
   std::size_t count = 0;
@@ -74,21 +134,64 @@ struct ResultsWriter::Impl {
   }
 };
 
+namespace {
+
+// A complete results file is never truncated in place: its replacement is written beside it and renamed
+// over it only when complete, so a run that fails early or late leaves the old file as it was.
+bool holdsCompleteResults(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  try {
+    return ResultsReader(path).complete();
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+} // namespace
+
+std::string ResultsWriter::replacementPath(const std::string& path) {
+  return path + ".partial";
+}
+
+void ResultsWriter::refuseOtherScenario(const std::string& path, const ResultsHeader& header) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return;
+  std::optional<ResultsReader> r;
+  try {
+    r.emplace(path);
+  } catch (const InputError&) {
+    return; // damaged or not ours: nothing finished to keep
+  }
+  const ResultsInfo& info = r->info();
+  if (r->points().empty() || (info.scenarioText == header.scenarioText && info.itemCount == header.itemCount))
+    return;
+  const std::string what =
+      info.scenarioText != header.scenarioText ? "a different scenario" : "a study of another size";
+  throw InputError(path, 0, "",
+                   "holds " + std::to_string(r->points().size()) + " finished point(s) of " + what + " ('" +
+                       info.scenarioName + "'" + (info.complete ? ", complete" : ", incomplete") +
+                       "); pdamp does not replace finished results: run with --fresh to replace the file, "
+                       "or give --out NEW.h5 to write a new one");
+}
+
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& header)
     : impl_(std::make_unique<Impl>()) {
   silenceHdf5();
   Impl& w = *impl_;
-  w.path = path;
   try {
     const std::filesystem::path p(path);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   } catch (const std::filesystem::filesystem_error& e) {
     throw InputError(path, 0, "", std::string("cannot create the results directory: ") + e.what());
   }
+  w.lock.emplace(path);
+  w.finalPath = path;
+  w.path = holdsCompleteResults(path) ? replacementPath(path) : path;
   // Default (earliest) file format: its superblock has no "open for writing" flag, so a file whose writer was
   // killed opens without h5clear.
   const Hid fapl = fileAccess(true, path);
-  w.file = own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, path,
+  w.file = own(H5Fcreate(w.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, w.path,
                "cannot create the results file");
   const hid_t root = w.file.get();
   setStringAttr(root, "format", kResultsFormatName, path);
@@ -131,10 +234,12 @@ bool ResultsWriter::resumable(const std::string& path, const ResultsHeader& head
 ResultsWriter::ResultsWriter(const std::string& path, const ResultsHeader& header, Resume)
     : impl_(std::make_unique<Impl>()) {
   silenceHdf5();
+  Impl& w = *impl_;
+  w.lock.emplace(path);
   if (!resumable(path, header))
     throw InputError(path, 0, "", "cannot resume: not a results file of this scenario and study");
-  Impl& w = *impl_;
   w.path = path;
+  w.finalPath = path;
   const Hid fapl = fileAccess(true, path);
   w.file = own(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, path,
                "cannot reopen the results file to resume");
@@ -284,7 +389,15 @@ void ResultsWriter::writeContainerSurface(const ContainerSurface& surface) {
 }
 
 void ResultsWriter::finish() {
-  impl_->close("complete", true);
+  Impl& w = *impl_;
+  w.close("complete", true);
+  if (w.path == w.finalPath) return;
+  std::error_code ec;
+  std::filesystem::rename(w.path, w.finalPath, ec); // atomic on one file system: old or new, never neither
+  if (ec)
+    throw InputError(w.finalPath, 0, "",
+                     "the run is complete in " + w.path +
+                         " but it could not replace this file: " + ec.message());
 }
 
 void ResultsWriter::fail(const std::string& message) {
@@ -296,7 +409,7 @@ std::size_t ResultsWriter::pointCount() const {
 }
 
 const std::string& ResultsWriter::path() const {
-  return impl_->path;
+  return impl_->finalPath;
 }
 
 } // namespace pdamp

@@ -9,9 +9,12 @@
 
 namespace pdamp {
 
-// Writes a results file at its final path: created (replacing any old file) with complete = 0 and status
-// "running"; each append is flushed to disk before it returns; finish() alone sets complete = 1. Not
-// thread-safe: one writer, called from one thread at a time. Errors writing throw InputError naming the file.
+// Writes a results file: created with complete = 0 and status "running"; each append is flushed to disk
+// before it returns; finish() alone sets complete = 1. Where a complete results file already exists at the
+// path, the new one is written to replacementPath(path) beside it and renamed over it by finish(): a run
+// that fails or is killed leaves the complete file as it was (and its own, incomplete, file beside it).
+// Not thread-safe: one writer, called from one thread at a time. Errors writing throw InputError naming the
+// file.
 class ResultsWriter {
 public:
   ResultsWriter(const std::string& path, const ResultsHeader& header);
@@ -22,6 +25,11 @@ public:
   ResultsWriter(const std::string& path, const ResultsHeader& header, Resume);
   // True if `path` is a readable results file of exactly this scenario text and item count.
   static bool resumable(const std::string& path, const ResultsHeader& header);
+  // Throws InputError (saying to use --fresh or --out) if `path` holds finished points of another scenario
+  // text or study size: a changed scenario never replaces finished results unasked.
+  static void refuseOtherScenario(const std::string& path, const ResultsHeader& header);
+  // Where the replacement of a complete file at `path` is written until it is complete.
+  static std::string replacementPath(const std::string& path);
   // Closes the file. If neither finish() nor fail() was called (an exception unwinding past the writer), the
   // status becomes "failed: closed before the run finished" and complete stays 0.
   ~ResultsWriter();
@@ -46,7 +54,7 @@ public:
   void fail(const std::string& message);
 
   std::size_t pointCount() const;
-  const std::string& path() const;
+  const std::string& path() const; // the final path (the file being replaced, while a replacement runs)
 
 private:
   struct Impl;

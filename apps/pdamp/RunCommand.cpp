@@ -106,6 +106,7 @@ int runStudy(const RunOptions& o, const Study& study, bool onePoint, std::FILE* 
   // Resume: the same scenario text and study size, and not --fresh. A single point always runs afresh.
   std::vector<char> done(study.items.size(), 0);
   std::vector<PointRecord> records;
+  if (!o.fresh) ResultsWriter::refuseOtherScenario(out, header); // finished points are never replaced unasked
   const bool resume = !onePoint && !o.fresh && ResultsWriter::resumable(out, header);
   if (resume) {
     const ResultsReader previous(out);
