@@ -55,7 +55,8 @@ PreparedBed fromFile(const Scenario& s, const ModelSetup& m) {
     byDensity[rho] = id;
   }
   PreparedBed bed;
-  bed.state = readStateFile(s.initialState.file, byDensity);
+  std::vector<int> lines;
+  bed.state = readStateFile(s.initialState.file, byDensity, &lines);
   const int expected = totalCount(s);
   if (static_cast<int>(bed.state.size()) != expected)
     throw InputError(s.initialState.file, 0, "initial_state.file",
@@ -63,11 +64,12 @@ PreparedBed fromFile(const Scenario& s, const ModelSetup& m) {
                          " particles, the scenario's particles list " + std::to_string(expected));
   for (std::size_t i = 0; i < bed.state.size(); ++i) {
     if (m.walls.maxOverlap(bed.state.x[i], bed.state.radius[i]) > 0.1 * bed.state.radius[i])
-      throw InputError(s.initialState.file, static_cast<int>(i) + 2, "x,y,z",
+      throw InputError(s.initialState.file, lines[i], "x,y,z",
                        "particle " + std::to_string(i) +
                            " lies outside the container (positions are in the container frame; a box's "
                            "origin is its centre)");
   }
+  checkStateOverlaps(s.initialState.file, bed.state, lines, m.settings.maxOverlapRatio);
   bed.description.push_back("initial state: " + std::to_string(bed.state.size()) + " particles read from " +
                             s.initialState.file);
   return bed;
