@@ -31,6 +31,23 @@ if(PDAMP_NATIVE)
   target_compile_options(pdamp_warnings INTERFACE -march=native)
 endif()
 
+# Sanitizers for everything built below (docs/reliability.md): PDAMP_SANITIZE for the test suite under
+# AddressSanitizer and UndefinedBehaviorSanitizer (any undefined behaviour aborts the test), PDAMP_FUZZ for
+# the libFuzzer targets in fuzz/ (clang only; the libraries also get libFuzzer's coverage hooks).
+option(PDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PDAMP_FUZZ "Build the libFuzzer targets in fuzz/ (needs CMAKE_CXX_COMPILER=clang++)" OFF)
+if(PDAMP_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PDAMP_FUZZ needs clang and libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "(Debian packages clang and libclang-rt-dev)")
+endif()
+if(PDAMP_SANITIZE OR PDAMP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PDAMP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Bullet's double-precision build: every Bullet scalar is a double, like the rest of pdamp.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -59,4 +76,7 @@ if(PDAMP_BUILD_TESTS)
 endif()
 if(PDAMP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PDAMP_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package pdamp's build, tests and plots need. Safe to run again: packages that are
-# already present are skipped, and nothing is installed when all are there.
+# already present are skipped, and nothing is installed when all are there. With --fuzz it also installs
+# what the fuzz targets and the sanitizer build need (clang, libFuzzer and the sanitizer runtimes;
+# docs/reliability.md); the default build needs none of them.
 set -euo pipefail
 
 packages=(
@@ -17,6 +19,9 @@ packages=(
   python3-matplotlib python3-h5py python3-numpy # pdamp snapshot (tools/pdamp_plots)
   liggghts            # bench/peers/liggghts and its long test (LIGGGHTS 3.8, never linked)
 )
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-dev) # fuzz/ (PDAMP_FUZZ=ON): clang 14, libFuzzer, ASan and UBSan runtimes
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,12 +3,10 @@
 // previous complete file readable and complete (its own failure goes to the file beside it).
 #include "results/ResultsReader.h"
 #include "results/ResultsWriter.h"
+#include "tests/apps/CliRun.h"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,30 +17,6 @@ namespace pdamp {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kPdamp = std::string(PDAMP_BINARY_DIR) + "/pdamp";
-const std::string kBaseline = std::string(PDAMP_SOURCE_DIR) + "/scenarios/baseline.yaml";
-
-std::string quote(const std::string& a) {
-  std::string q = "'";
-  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliRun {
-  int exitCode = -1;
-  std::string err;
-};
-
-CliRun run(const std::vector<std::string>& args, const fs::path& errFile) {
-  std::string cmd = quote(kPdamp);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " > /dev/null 2>" + quote(errFile.string());
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(errFile);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-          std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
-}
 
 // Two points of 8 spheres, 2 periods each: a study of a second or two.
 std::vector<std::string> small(const std::string& out, std::vector<std::string> more = {}) {
@@ -84,7 +58,7 @@ TEST(ResultsKept, ChangedScenarioLeavesTheFileByteIdentical) {
   ASSERT_TRUE(ResultsReader(out).complete());
   const std::string before = bytes(out);
 
-  const CliRun changed = run(small(out, {"--set", "simulation.periods=3"}), d / "changed.err");
+  const Outcome changed = run(small(out, {"--set", "simulation.periods=3"}), d / "changed.err");
   EXPECT_EQ(changed.exitCode, 2) << changed.err;
   EXPECT_NE(changed.err.find("finished point(s) of a different scenario"), std::string::npos) << changed.err;
   EXPECT_NE(changed.err.find("--fresh"), std::string::npos) << changed.err;
@@ -101,7 +75,7 @@ TEST(ResultsKept, LateFailureLeavesThePreviousCompleteFile) {
   ASSERT_EQ(run(small(out), d / "first.err").exitCode, 0);
   const std::string before = bytes(out);
 
-  const CliRun failed = run(small(out, {"--set", "particles.0.count=200", "--fresh"}), d / "failed.err");
+  const Outcome failed = run(small(out, {"--set", "particles.0.count=200", "--fresh"}), d / "failed.err");
   EXPECT_EQ(failed.exitCode, 2) << failed.err;
   EXPECT_NE(failed.err.find("do not fit"), std::string::npos) << failed.err;
   EXPECT_EQ(bytes(out), before) << "the failed run touched the complete file";
@@ -119,7 +93,7 @@ TEST(ResultsKept, FreshReplacesTheFileWhenTheNewRunIsComplete) {
   const fs::path d = dir();
   const std::string out = (d / "study.h5").string();
   ASSERT_EQ(run(small(out), d / "first.err").exitCode, 0);
-  const CliRun fresh = run(small(out, {"--set", "simulation.periods=3", "--fresh"}), d / "fresh.err");
+  const Outcome fresh = run(small(out, {"--set", "simulation.periods=3", "--fresh"}), d / "fresh.err");
   ASSERT_EQ(fresh.exitCode, 0) << fresh.err;
   const ResultsReader r(out);
   EXPECT_TRUE(r.complete());
@@ -136,7 +110,7 @@ TEST(ResultsKept, ASecondRunOnAFileBeingWrittenIsRefused) {
   header.scenarioName = "held";
   header.scenarioText = "name: held\n";
   ResultsWriter holder(out, header);
-  const CliRun second = run(small(out), d / "second.err");
+  const Outcome second = run(small(out), d / "second.err");
   EXPECT_EQ(second.exitCode, 2) << second.err;
   EXPECT_NE(second.err.find("another pdamp run (process "), std::string::npos) << second.err;
   EXPECT_NE(second.err.find("is writing this results file"), std::string::npos) << second.err;

@@ -3,6 +3,7 @@
 // result is written. dt = 40 us is about 1.3 contact times of the baseline's binding contact (t_c = 31.9 us
 // at 0.755 m/s); docs/performance.md ("Stability limits") has where each law and integrator stops.
 #include "results/ResultsReader.h"
+#include "tests/apps/CliRun.h"
 
 #include <gtest/gtest.h>
 
@@ -18,30 +19,6 @@ namespace pdamp {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kPdamp = std::string(PDAMP_BINARY_DIR) + "/pdamp";
-const std::string kBaseline = std::string(PDAMP_SOURCE_DIR) + "/scenarios/baseline.yaml";
-
-std::string quote(const std::string& a) {
-  std::string q = "'";
-  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int exitCode;
-  std::string err;
-};
-
-Outcome run(const std::vector<std::string>& args, const fs::path& errFile) {
-  std::string cmd = quote(kPdamp);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " > /dev/null 2> " + quote(errFile.string());
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(errFile);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-          std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
-}
 
 TEST(TimeStepFailureCli, FarTooLargeStepIsStoppedForEveryLawWithTheFix) {
   const fs::path dir = fs::path(PDAMP_BINARY_DIR) / "test-time-step-failure";

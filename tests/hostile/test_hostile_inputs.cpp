@@ -6,6 +6,7 @@
 //   found when the bed is prepared, accepted) by the loader within the deadline;
 // - mesh import stays bounded for many components and refuses what is not one cavity.
 #include "core/Errors.h"
+#include "fuzz/Entries.h"
 #include "geometry/MeshExport.h"
 #include "geometry/MeshImport.h"
 #include "geometry/ProceduralMeshes.h"
@@ -25,10 +26,18 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PDAMP_ASAN_BY_FEATURE 1 // clang's spelling of __SANITIZE_ADDRESS__
+#endif
+#endif
 
 namespace {
 
@@ -55,8 +64,11 @@ ChildResult inChild(const std::function<void()>& parse, const fs::path& messageF
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::alarm(kDeadlineSeconds);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(PDAMP_ASAN_BY_FEATURE)
+    // (AddressSanitizer reserves terabytes of address space for its shadow: no cap under it.)
     const rlimit cap{kAddressSpace, kAddressSpace};
     ::setrlimit(RLIMIT_AS, &cap);
+#endif
     int code = kAccepted;
     std::string message;
     try {
@@ -85,11 +97,25 @@ ChildResult inChild(const std::function<void()>& parse, const fs::path& messageF
   return r;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pdamp-hostile-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+fs::path scratchDir() {
+  return fs::temp_directory_path() / ("pdamp-hostile-" + std::to_string(::getpid()));
 }
+
+fs::path scratch(const std::string& name) {
+  fs::create_directories(scratchDir());
+  return scratchDir() / name;
+}
+
+// Removes the scratch files once all tests have run (the children leave through _Exit and never get here).
+class ScratchCleanup : public ::testing::Environment {
+public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratchDir(), ec);
+  }
+};
+[[maybe_unused]] const ::testing::Environment* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 std::vector<fs::path> scenarioCorpus() {
   std::vector<fs::path> out;
@@ -97,6 +123,14 @@ std::vector<fs::path> scenarioCorpus() {
     if (e.path().extension() == ".yaml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// Finished in time, refused with InputError, the message holding `fragment`.
+void expectRefused(const ChildResult& r, const std::string& fragment) {
+  ASSERT_FALSE(r.hung) << "did not finish within " << kDeadlineSeconds << " s";
+  ASSERT_FALSE(r.crashed) << "killed (memory beyond the cap?)";
+  EXPECT_EQ(r.exitCode, kRefused) << r.message;
+  EXPECT_NE(r.message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << r.message;
 }
 
 bool foundAtBedStage(const fs::path& file) {
@@ -122,13 +156,9 @@ TEST(HostileInputs, EveryBadScenarioIsRefusedWithinTheDeadline) {
 }
 
 TEST(HostileInputs, LoneCommaIsASyntaxErrorNotASpin) {
-  const ChildResult r =
-      inChild([] { (void)pdamp::loadScenarioText(",", "comma.yaml", "", {}); }, scratch("comma.msg"));
-  ASSERT_FALSE(r.hung);
-  ASSERT_FALSE(r.crashed);
-  EXPECT_EQ(r.exitCode, kRefused);
-  EXPECT_NE(r.message.find("comma.yaml:1: YAML syntax error: unexpected ','"), std::string::npos)
-      << r.message;
+  expectRefused(
+      inChild([] { (void)pdamp::loadScenarioText(",", "comma.yaml", "", {}); }, scratch("comma.msg")),
+      "comma.yaml:1: YAML syntax error: unexpected ','");
 }
 
 namespace {
@@ -165,20 +195,13 @@ ChildResult importInChild(const pdamp::TriangleMesh& mesh, const std::string& na
 // 12 000 disjoint tetrahedra took 13 s (a winding number for every pair of components) and were then taken
 // for one container; now they are refused before the nesting test, by their count.
 TEST(HostileInputs, TwelveThousandSeparateSurfacesAreRefusedByTheirCount) {
-  const ChildResult r = importInChild(disjointTetrahedra(12000), "tets12000");
-  ASSERT_FALSE(r.hung);
-  ASSERT_FALSE(r.crashed);
-  EXPECT_EQ(r.exitCode, kRefused);
-  EXPECT_NE(r.message.find("the mesh holds 12000 separate closed surfaces"), std::string::npos) << r.message;
+  expectRefused(importInChild(disjointTetrahedra(12000), "tets12000"),
+                "the mesh holds 12000 separate closed surfaces");
 }
 
 // Below the count limit the nesting test runs; surfaces side by side are separate cavities, not a container.
 TEST(HostileInputs, SurfacesSideBySideAreSeparateCavities) {
-  const ChildResult r = importInChild(disjointTetrahedra(200), "tets200");
-  ASSERT_FALSE(r.hung);
-  ASSERT_FALSE(r.crashed);
-  EXPECT_EQ(r.exitCode, kRefused);
-  EXPECT_NE(r.message.find("the mesh holds 200 separate cavities"), std::string::npos) << r.message;
+  expectRefused(importInChild(disjointTetrahedra(200), "tets200"), "the mesh holds 200 separate cavities");
 }
 
 // One outer wall with an insert inside it is one cavity and still imports.
@@ -194,4 +217,34 @@ TEST(HostileInputs, AnInsertInsideTheWallIsOneCavity) {
   ASSERT_FALSE(r.hung);
   ASSERT_FALSE(r.crashed);
   EXPECT_EQ(r.exitCode, kAccepted) << r.message;
+}
+
+// The fuzz targets' regression inputs (fuzz/regressions/TARGET/), through the targets' own functions: each
+// must end, accepted or refused with InputError, within the deadline.
+TEST(HostileInputs, FuzzRegressionInputsReplay) {
+  using Entry = void (*)(const std::uint8_t*, std::size_t);
+  const std::map<std::string, Entry> targets{
+      {"scenario", pdamp::fuzz::scenarioText}, {"set", pdamp::fuzz::setOverrides},
+      {"mesh", pdamp::fuzz::meshFile},         {"state", pdamp::fuzz::stateFile},
+      {"cor", pdamp::fuzz::corTable},          {"results", pdamp::fuzz::resultsFile}};
+  const fs::path root = fs::path(PDAMP_SOURCE_DIR) / "fuzz/regressions";
+  int replayed = 0;
+  for (const auto& dir : fs::directory_iterator(root)) {
+    const std::string target = dir.path().filename().string();
+    ASSERT_TRUE(targets.count(target)) << "fuzz/regressions/" << target << " is no fuzz target";
+    for (const auto& file : fs::directory_iterator(dir.path())) {
+      SCOPED_TRACE(target + "/" + file.path().filename().string());
+      std::ifstream in(file.path(), std::ios::binary);
+      const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      const Entry entry = targets.at(target);
+      const ChildResult r =
+          inChild([&] { entry(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()); },
+                  scratch(target + "-" + file.path().filename().string() + ".msg"));
+      ASSERT_FALSE(r.hung) << "did not finish within " << kDeadlineSeconds << " s";
+      ASSERT_FALSE(r.crashed);
+      EXPECT_EQ(r.exitCode, kAccepted) << r.message; // the entry itself swallows InputError
+      ++replayed;
+    }
+  }
+  EXPECT_GT(replayed, 0);
 }

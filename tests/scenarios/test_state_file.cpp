@@ -6,10 +6,9 @@
 #include "scenarios/ModelSetup.h"
 #include "scenarios/ScenarioLoader.h"
 #include "scenarios/StateFile.h"
+#include "tests/results/ScratchDir.h"
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,26 +24,16 @@ namespace fs = std::filesystem;
 const std::string kHeader = "id,radius,density,x,y,z,vx,vy,vz,wx,wy,wz\n";
 const std::map<double, int> kSteel{{7800.0, 0}};
 
-fs::path scratchDir() {
-  return fs::temp_directory_path() / ("pdamp-state-file-" + std::to_string(::getpid()));
-}
-
-fs::path writeCsv(const std::string& name, const std::string& body) {
-  fs::create_directories(scratchDir());
-  const fs::path p = scratchDir() / name;
-  std::ofstream(p) << kHeader << body;
-  return p;
-}
-
-class ScratchCleanup : public ::testing::Environment {
-public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(scratchDir(), ec);
+// Each test's files in a directory of its own, removed with the test.
+class StateFile : public ::testing::Test {
+protected:
+  fs::path writeCsv(const std::string& name, const std::string& body) const {
+    const fs::path p = dir_.path() / name;
+    std::ofstream(p) << kHeader << body;
+    return p;
   }
+  TempDir dir_{"pdamp-state-file-"};
 };
-[[maybe_unused]] const ::testing::Environment* const kCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 // A sphere of 5 mm at x (others zero).
 std::string row(int id, double x, double vx = 0.0) {
@@ -64,7 +53,7 @@ InputError refusal(const fs::path& p) {
   return InputError("accepted");
 }
 
-TEST(StateFile, IdsFromOneInAnyOrderAreTakenInIdOrder) {
+TEST_F(StateFile, IdsFromOneInAnyOrderAreTakenInIdOrder) {
   // LIGGGHTS-style: ids 1..3, written 3, 1, 2; the velocity tags each row.
   const fs::path p = writeCsv("liggghts.csv", row(3, 0.02, 3.0) + row(1, 0.0, 1.0) + row(2, 0.01, 2.0));
   std::vector<int> lines;
@@ -74,27 +63,27 @@ TEST(StateFile, IdsFromOneInAnyOrderAreTakenInIdOrder) {
   EXPECT_EQ(lines, (std::vector<int>{3, 4, 2})); // header on line 1
 }
 
-TEST(StateFile, IdsFromZeroInAnyOrderAreTakenInIdOrder) {
+TEST_F(StateFile, IdsFromZeroInAnyOrderAreTakenInIdOrder) {
   const fs::path p = writeCsv("shuffled.csv", row(1, 0.01, 1.0) + row(0, 0.0, 0.0));
   const BedState s = readStateFile(p.string(), kSteel);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s.v[1].x(), 1.0);
 }
 
-TEST(StateFile, DuplicateIdNamesBothLines) {
+TEST_F(StateFile, DuplicateIdNamesBothLines) {
   const InputError e = refusal(writeCsv("dup.csv", row(0, 0.0) + row(1, 0.01) + row(1, 0.02)));
   EXPECT_EQ(e.key(), "id");
   EXPECT_NE(std::string(e.what()).find("id 1 is also on line"), std::string::npos) << e.what();
 }
 
-TEST(StateFile, MissingIdSaysHowToRenumber) {
+TEST_F(StateFile, MissingIdSaysHowToRenumber) {
   const InputError e = refusal(writeCsv("gap.csv", row(1, 0.0) + row(2, 0.01) + row(4, 0.02)));
   EXPECT_EQ(e.line(), 4);
   EXPECT_NE(std::string(e.what()).find("id 3 is missing (ids must be 1..3"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("renumber"), std::string::npos) << e.what();
 }
 
-TEST(StateFile, MissingColumnNamesIt) {
+TEST_F(StateFile, MissingColumnNamesIt) {
   const InputError e = refusal(writeCsv("short.csv", row(0, 0.0) + "1,0.005,7800,0.01,0,0,0,0,0,0,0\n"));
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.key(), "wz");
@@ -102,7 +91,7 @@ TEST(StateFile, MissingColumnNamesIt) {
       << e.what();
 }
 
-TEST(StateFile, NanNamesItsColumn) {
+TEST_F(StateFile, NanNamesItsColumn) {
   const InputError e = refusal(writeCsv("nan.csv", row(0, 0.0) + "1,0.005,7800,0.01,0,0,nan,0,0,0,0,0\n"));
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.key(), "vx");
@@ -110,7 +99,7 @@ TEST(StateFile, NanNamesItsColumn) {
 }
 
 // Two 5 mm spheres, R* = 2.5 mm: the run stops beyond 0.05 R* = 0.125 mm of overlap.
-TEST(StateFile, OverlapBeyondTheLimitNamesBothLines) {
+TEST_F(StateFile, OverlapBeyondTheLimitNamesBothLines) {
   const InputError e = refusal(writeCsv("overlap.csv", row(0, 0.0) + row(1, 0.0098)));
   EXPECT_EQ(e.line(), 3);
   EXPECT_NE(std::string(e.what()).find("particles on lines 2 and 3 overlap by 0.0002 m = 0.08 R*"),
@@ -118,7 +107,7 @@ TEST(StateFile, OverlapBeyondTheLimitNamesBothLines) {
       << e.what();
 }
 
-TEST(StateFile, OverlapWithinTheLimitIsAccepted) {
+TEST_F(StateFile, OverlapWithinTheLimitIsAccepted) {
   const fs::path p = writeCsv("touching.csv", row(0, 0.0) + row(1, 0.0099));
   std::vector<int> lines;
   const BedState s = readStateFile(p.string(), kSteel, &lines);
@@ -126,7 +115,7 @@ TEST(StateFile, OverlapWithinTheLimitIsAccepted) {
 }
 
 // Through the scenario: a sphere outside the 4 cm cube is refused on its own line, whatever the row order.
-TEST(StateFile, ParticleOutsideTheContainerNamesItsLine) {
+TEST_F(StateFile, ParticleOutsideTheContainerNamesItsLine) {
   const fs::path csv = writeCsv("outside.csv", row(2, 0.1) + row(1, 0.0));
   const std::string yaml = "name: state-outside\n"
                            "container: {shape: box, size: [0.04, 0.04, 0.04], material: AL6060}\n"
