@@ -70,6 +70,12 @@ std::vector<double> gridAxis(const YamlReader& in, const Entry& e, const std::st
   const Entry countEntry = in.require(e, "count");
   const int count = in.integer(countEntry, "an integer >= 1 (an empty grid has no points)",
                                [](long long x) { return x >= 1; });
+  // The paper's grid has 9 x 12 points; an axis of more than kMaxGridAxisPoints is a typo that would expand
+  // into billions of study items before anything runs.
+  if (count > kMaxGridAxisPoints)
+    in.failValue(countEntry, "is outside the plausible range; allowed: at most " +
+                                 std::to_string(kMaxGridAxisPoints) + " points per grid axis, got " +
+                                 describe(countEntry.node));
   if (count == 1 && to != from) in.failValue(countEntry, "is 1, so from and to must be equal");
   bool log = true;
   if (auto sp = in.find(e, "spacing")) log = in.choice(*sp, {"log", "linear"}) == "log";

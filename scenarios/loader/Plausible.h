@@ -25,4 +25,7 @@ inline constexpr Range kYoungsModulus{1e3, 1e13, "Pa"};
 // A fixed time step: contact times of steel spheres are ~1e-5 s, of the finest grains ~1e-9 s.
 inline constexpr Range kTimeStep{1e-12, 1.0, "s"};
 
+// Points on one excitation grid axis.
+inline constexpr int kMaxGridAxisPoints = 10000;
+
 } // namespace pdamp::loader
