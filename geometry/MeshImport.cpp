@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -52,6 +53,62 @@ std::string formatPoint(const Vec3& p) {
   throw InputError(path, 0, key, message);
 }
 
+// assimp 5.2.5's PLY reader loops forever or aborts (an internal assertion) on headers it does not
+// understand (found by fuzzing: a header without end_header, a misspelt "property", an element count
+// followed by garbage). The header is plain text in every PLY variant, so its grammar is checked here first:
+//   format ascii|binary_little_endian|binary_big_endian VERSION
+//   element NAME COUNT
+//   property TYPE NAME | property list TYPE TYPE NAME
+//   comment ... | obj_info ...
+// closed by end_header within kMaxPlyHeaderLines lines.
+bool isPlyType(const std::string& t) {
+  static const char* const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                       "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                       "int32", "uint32", "float32", "float64"};
+  return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes);
+}
+
+bool isCount(const std::string& t) {
+  return !t.empty() && t.size() <= 10 &&
+         std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+void checkPlyHeader(const std::string& path) {
+  constexpr int kMaxPlyHeaderLines = 1000;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 1; n <= kMaxPlyHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    const std::string keyword = w.empty() ? std::string() : w[0];
+    bool ok = false;
+    if (n == 1) {
+      ok = line == "ply";
+    } else if (keyword == "end_header") {
+      return;
+    } else if (keyword == "comment" || keyword == "obj_info") {
+      ok = true;
+    } else if (keyword == "format") {
+      ok =
+          w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian");
+    } else if (keyword == "element") {
+      ok = w.size() == 3 && isCount(w[2]);
+    } else if (keyword == "property") {
+      ok = (w.size() == 3 && isPlyType(w[1])) ||
+           (w.size() == 5 && w[1] == "list" && isPlyType(w[2]) && isPlyType(w[3]));
+    }
+    if (!ok)
+      refuse(path, "line " + std::to_string(n) + " of the PLY header is not valid PLY: '" +
+                       line.substr(0, 80) +
+                       "' (expected ply, format, element NAME COUNT, property TYPE NAME, property list TYPE "
+                       "TYPE NAME, comment or end_header)");
+  }
+  refuse(path, "the PLY header has no end_header line within its first " +
+                   std::to_string(kMaxPlyHeaderLines) + " lines");
+}
+
 void checkFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext == ".step" || ext == ".stp" || ext == ".igs" || ext == ".iges")
@@ -71,6 +128,7 @@ void checkFile(const std::string& path) {
   if (ext != ".stl" && ext != ".obj" && ext != ".ply")
     refuse(path, "unsupported mesh format '" + (ext.empty() ? std::string("(no extension)") : ext) +
                      "'; pdamp reads STL (binary or ASCII), OBJ and PLY");
+  if (ext == ".ply") checkPlyHeader(path);
 }
 
 // The file's triangles in the file's own coordinates (double), node transforms applied.

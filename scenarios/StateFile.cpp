@@ -134,7 +134,11 @@ void checkStateOverlaps(const std::string& path, const BedState& s, const std::v
   for (std::size_t i = 0; i < s.size(); ++i) rMax = std::max(rMax, s.radius[i]);
   const double cell = 2.0 * rMax;
   auto key = [cell](const Vec3& p, int dx, int dy, int dz) {
-    const auto c = [cell](double u, int d) { return static_cast<long long>(std::floor(u / cell)) + d; };
+    // Clamped so that an absurd coordinate cannot overflow the index (the distance test below stays exact;
+    // such a particle only shares its clamped cell).
+    const auto c = [cell](double u, int d) {
+      return static_cast<long long>(std::clamp(std::floor(u / cell), -1e15, 1e15)) + d;
+    };
     return std::array<long long, 3>{c(p.x(), dx), c(p.y(), dy), c(p.z(), dz)};
   };
   std::map<std::array<long long, 3>, std::vector<std::size_t>> cells;
