@@ -170,7 +170,10 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 RawMesh readWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   // Validation runs after the check for an empty scene, whose own message is clearer than assimp's.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  // Triangulation runs last, on validated and consistent faces: assimp 5.2.5's triangulation aborts the
+  // process (an internal assertion) on a mesh flagged as holding polygons that holds none, which its PLY
+  // reader produces from malformed face lists (found by fuzzing).
+  const aiScene* scene = importer.ReadFile(path, 0);
   const std::string format = lowerExtension(path).substr(1);
   std::string upper = format;
   std::transform(upper.begin(), upper.end(), upper.begin(),
@@ -180,6 +183,18 @@ RawMesh readWithAssimp(const std::string& path) {
   if (scene->mNumMeshes > 0) scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
   if (scene == nullptr)
     refuse(path, "assimp found the file's " + upper + " data invalid: " + importer.GetErrorString());
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene->mMeshes[m];
+    bool polygon = false;
+    for (unsigned int f = 0; f < mesh.mNumFaces; ++f) polygon = polygon || mesh.mFaces[f].mNumIndices > 3;
+    if (polygon != ((mesh.mPrimitiveTypes & aiPrimitiveType_POLYGON) != 0))
+      refuse(path, "the " + upper +
+                       " file's face list is malformed (assimp read faces that do not match "
+                       "their declared kinds); export the mesh again");
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (scene == nullptr)
+    refuse(path, "assimp could not triangulate the file's " + upper + " faces: " + importer.GetErrorString());
   RawMesh raw;
   if (scene->mRootNode != nullptr) collect(*scene, *scene->mRootNode, aiMatrix4x4(), raw);
   if (raw.triangles.empty())
