@@ -18,10 +18,12 @@ for t in "${targets[@]}"; do
   dict=()
   [ "$t" = scenario ] || [ "$t" = set ] && dict=(-dict="$src/fuzz/scenario.dict")
   log="$build/fuzz-$t.log"
-  # -detect_leaks=0: assimp 5.2.5 leaks on failed imports (not pdamp's code; docs/reliability.md).
+  # No leak detection for the mesh target: assimp 5.2.5 leaks on failed imports (not pdamp's code;
+  # docs/reliability.md), which would end every campaign at its first input.
   leaks=()
-  [ "$t" = mesh ] && leaks=(-detect_leaks=0)
-  nice "$build/fuzz/fuzz_$t" "$corpus" "${dict[@]}" "${leaks[@]}" -max_total_time="$seconds" -timeout=10 \
+  asan="${ASAN_OPTIONS:-}"
+  [ "$t" = mesh ] && leaks=(-detect_leaks=0) && asan="detect_leaks=0${asan:+:$asan}"
+  ASAN_OPTIONS="$asan" nice "$build/fuzz/fuzz_$t" "$corpus" "${dict[@]}" "${leaks[@]}" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1
   rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}')
