@@ -44,8 +44,10 @@ std::string bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// One directory per test: ctest runs the tests of this file side by side.
 fs::path dir() {
-  const fs::path d = fs::path(PDAMP_BINARY_DIR) / "test-results-kept-cli";
+  const fs::path d = fs::path(PDAMP_BINARY_DIR) / "test-results-kept-cli" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
