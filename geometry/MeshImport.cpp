@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -52,6 +53,62 @@ std::string formatPoint(const Vec3& p) {
   throw InputError(path, 0, key, message);
 }
 
+// assimp 5.2.5's PLY reader loops forever or aborts (an internal assertion) on headers it does not
+// understand (found by fuzzing: a header without end_header, a misspelt "property", an element count
+// followed by garbage). The header is plain text in every PLY variant, so its grammar is checked here first:
+//   format ascii|binary_little_endian|binary_big_endian VERSION
+//   element NAME COUNT
+//   property TYPE NAME | property list TYPE TYPE NAME
+//   comment ... | obj_info ...
+// closed by end_header within kMaxPlyHeaderLines lines.
+bool isPlyType(const std::string& t) {
+  static const char* const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                       "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                       "int32", "uint32", "float32", "float64"};
+  return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes);
+}
+
+bool isCount(const std::string& t) {
+  return !t.empty() && t.size() <= 10 &&
+         std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+void checkPlyHeader(const std::string& path) {
+  constexpr int kMaxPlyHeaderLines = 1000;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 1; n <= kMaxPlyHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    const std::string keyword = w.empty() ? std::string() : w[0];
+    bool ok = false;
+    if (n == 1) {
+      ok = line == "ply";
+    } else if (keyword == "end_header") {
+      return;
+    } else if (keyword == "comment" || keyword == "obj_info") {
+      ok = true;
+    } else if (keyword == "format") {
+      ok =
+          w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian");
+    } else if (keyword == "element") {
+      ok = w.size() == 3 && isCount(w[2]);
+    } else if (keyword == "property") {
+      ok = (w.size() == 3 && isPlyType(w[1])) ||
+           (w.size() == 5 && w[1] == "list" && isPlyType(w[2]) && isPlyType(w[3]));
+    }
+    if (!ok)
+      refuse(path, "line " + std::to_string(n) + " of the PLY header is not valid PLY: '" +
+                       line.substr(0, 80) +
+                       "' (expected ply, format, element NAME COUNT, property TYPE NAME, property list TYPE "
+                       "TYPE NAME, comment or end_header)");
+  }
+  refuse(path, "the PLY header has no end_header line within its first " +
+                   std::to_string(kMaxPlyHeaderLines) + " lines");
+}
+
 void checkFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext == ".step" || ext == ".stp" || ext == ".igs" || ext == ".iges")
@@ -71,6 +128,7 @@ void checkFile(const std::string& path) {
   if (ext != ".stl" && ext != ".obj" && ext != ".ply")
     refuse(path, "unsupported mesh format '" + (ext.empty() ? std::string("(no extension)") : ext) +
                      "'; pdamp reads STL (binary or ASCII), OBJ and PLY");
+  if (ext == ".ply") checkPlyHeader(path);
 }
 
 // The file's triangles in the file's own coordinates (double), node transforms applied.
@@ -112,7 +170,10 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 RawMesh readWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   // Validation runs after the check for an empty scene, whose own message is clearer than assimp's.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  // Triangulation runs last, on validated and consistent faces: assimp 5.2.5's triangulation aborts the
+  // process (an internal assertion) on a mesh flagged as holding polygons that holds none, which its PLY
+  // reader produces from malformed face lists (found by fuzzing).
+  const aiScene* scene = importer.ReadFile(path, 0);
   const std::string format = lowerExtension(path).substr(1);
   std::string upper = format;
   std::transform(upper.begin(), upper.end(), upper.begin(),
@@ -122,6 +183,18 @@ RawMesh readWithAssimp(const std::string& path) {
   if (scene->mNumMeshes > 0) scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
   if (scene == nullptr)
     refuse(path, "assimp found the file's " + upper + " data invalid: " + importer.GetErrorString());
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene->mMeshes[m];
+    bool polygon = false;
+    for (unsigned int f = 0; f < mesh.mNumFaces; ++f) polygon = polygon || mesh.mFaces[f].mNumIndices > 3;
+    if (polygon != ((mesh.mPrimitiveTypes & aiPrimitiveType_POLYGON) != 0))
+      refuse(path, "the " + upper +
+                       " file's face list is malformed (assimp read faces that do not match "
+                       "their declared kinds); export the mesh again");
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (scene == nullptr)
+    refuse(path, "assimp could not triangulate the file's " + upper + " faces: " + importer.GetErrorString());
   RawMesh raw;
   if (scene->mRootNode != nullptr) collect(*scene, *scene->mRootNode, aiMatrix4x4(), raw);
   if (raw.triangles.empty())
@@ -154,6 +227,24 @@ void checkSize(const std::string& path, double diagonalMetres, LengthUnit units,
       << unitName(units) << "'" << (scale != 1.0 ? " and scale " + std::to_string(scale) : std::string())
       << ", outside the plausible range 1 mm to 10 m for a container; " << suggestion;
   refuse(path, msg.str(), "units");
+}
+
+// A container is one cavity: one outer wall and the inserts inside it. Many closed surfaces are refused
+// before their nesting is worked out (that costs up to components x triangles), and so are several
+// surfaces side by side, which would be separate cavities taken for one container.
+void checkCavityCount(const std::string& path, const TriangleMesh& mesh, const MeshTopology& topo) {
+  const int nc = topo.componentCount();
+  if (nc > kMaxMeshComponents)
+    refuse(path, "the mesh holds " + std::to_string(nc) +
+                     " separate closed surfaces; a container is one cavity with at most " +
+                     std::to_string(kMaxMeshComponents - 1) +
+                     " inserts inside it. Is it a mesh of the particles or of a solid part?");
+  const std::vector<int> depth = nestingDepths(mesh, topo);
+  const int outer = static_cast<int>(std::count(depth.begin(), depth.end(), 0));
+  if (outer > 1)
+    refuse(path, "the mesh holds " + std::to_string(outer) +
+                     " separate cavities (closed surfaces not inside one another); a container is one "
+                     "cavity: keep one outer wall and put the others in scenarios of their own");
 }
 
 } // namespace
@@ -210,8 +301,8 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
           }
         }
         msg << topo.boundaryEdgeCount() << (topo.boundaryEdgeCount() == 1 ? " edge belongs" : " edges belong")
-            << " to one triangle only (holes), e.g. the edge from "
-            << formatPoint(mesh.vertex(open->v0)) << " to " << formatPoint(mesh.vertex(open->v1));
+            << " to one triangle only (holes), e.g. the edge from " << formatPoint(mesh.vertex(open->v0))
+            << " to " << formatPoint(mesh.vertex(open->v1));
       }
       if (topo.nonManifoldEdgeCount() > 0) {
         msg << (topo.boundaryEdgeCount() > 0 ? "; " : "") << topo.nonManifoldEdgeCount()
@@ -246,16 +337,16 @@ ImportedMesh importMesh(const std::string& path, const MeshImportOptions& option
   }
   {
     const MeshTopology topo(mesh);
+    checkCavityCount(path, mesh, topo);
     const std::vector<int> flipped = orientIntoCavity(mesh, topo);
+    // After the flip an outer wall faces into its own volume (< 0), an insert out of its own (> 0).
+    const Vec3 o = mesh.boundingBox().centre();
+    std::vector<double> volume(static_cast<std::size_t>(topo.componentCount()), 0.0);
+    for (int t = 0; t < mesh.triangleCount(); ++t)
+      volume[topo.componentOf(t)] +=
+          (mesh.corner(t, 0) - o).dot((mesh.corner(t, 1) - o).cross(mesh.corner(t, 2) - o));
     for (int c : flipped) {
-      // After the flip an outer wall faces into its own volume (< 0), an insert out of its own (> 0).
-      const Vec3 o = mesh.boundingBox().centre();
-      double volume = 0;
-      for (int t = 0; t < mesh.triangleCount(); ++t) {
-        if (topo.componentOf(t) != c) continue;
-        volume += (mesh.corner(t, 0) - o).dot((mesh.corner(t, 1) - o).cross(mesh.corner(t, 2) - o));
-      }
-      if (volume < 0) {
+      if (volume[c] < 0) {
         rep.flippedIntoCavity = true;
       } else {
         ++rep.flippedInserts;
