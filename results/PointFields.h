@@ -68,6 +68,16 @@ inline constexpr std::array kPointFields{
     PointField{"dt_s", "s", &PointRecord::dt, IfAbsent::Damaged, JsonPart::Point},
     PointField{"steps", nullptr, &PointRecord::steps, IfAbsent::Damaged, JsonPart::Point},
     PointField{"wall_s", "s", &PointRecord::wallSeconds, IfAbsent::Damaged, JsonPart::Point},
+    // Where the laws' stability caps acted (docs/engine.md, "Where the caps act").
+    PointField{"contact_evaluations", nullptr, &PointRecord::contactEvaluations, IfAbsent::Default,
+               JsonPart::Point},
+    PointField{"normal_caps", nullptr, &PointRecord::normalCaps, IfAbsent::Default, JsonPart::Point},
+    PointField{"friction_caps", nullptr, &PointRecord::frictionCaps, IfAbsent::Default, JsonPart::Point},
+    PointField{"cap_deficit_normal_J", "J", &PointRecord::normalCapDeficitPerCycle, IfAbsent::Default,
+               JsonPart::Point},
+    PointField{"cap_deficit_friction_J", "J", &PointRecord::frictionCapDeficitPerCycle, IfAbsent::Default,
+               JsonPart::Point},
+    PointField{"cap_deficit_ratio", "1", &PointRecord::capDeficitRatio, IfAbsent::Default, JsonPart::Point},
     PointField{"motion_mode", nullptr, &PointRecord::motionMode, IfAbsent::Damaged, JsonPart::Point},
     PointField{"motion_mode_metrics", nullptr, &PointRecord::motionModeMetrics, IfAbsent::Damaged,
                JsonPart::Point, nullptr, true}, // shown as the object it holds

@@ -33,6 +33,12 @@ struct PointRecord {
   double dt = 0;                    // time step [s]
   std::int64_t steps = 0;
   double wallSeconds = 0; // wall-clock time of the point [s]
+  // Where the laws' stability caps acted (docs/engine.md, "Where the caps act"): evaluations of the whole
+  // point, and the same-state estimate of the dissipation the uncapped laws would have added [J per cycle].
+  std::int64_t contactEvaluations = 0;
+  std::int64_t normalCaps = 0, frictionCaps = 0;
+  double normalCapDeficitPerCycle = 0, frictionCapDeficitPerCycle = 0;
+  double capDeficitRatio = 0; // (normal + friction deficit) / ledger dissipation
   // Place in the study (datasets added after the first files; a reader of an older file gets item_id = row,
   // one case, realisation 0, point_index = row).
   std::int64_t itemId = -1;    // fixed index of the item in the study (case, realisation, point order)

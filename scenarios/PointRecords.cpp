@@ -43,6 +43,12 @@ PointRecord makePointRecord(const Study& study, const StudyItem& item, const Sce
   p.dt = r.timeStep.dt;
   p.steps = r.steps;
   p.wallSeconds = r.wallSeconds;
+  p.contactEvaluations = r.contactEvaluations;
+  p.normalCaps = r.dampingCaps;
+  p.frictionCaps = r.frictionCaps;
+  p.normalCapDeficitPerCycle = r.normalCapDeficitPerCycle;
+  p.frictionCapDeficitPerCycle = r.frictionCapDeficitPerCycle;
+  p.capDeficitRatio = r.capDeficitRatio;
   const StudyCase& c = study.cases[static_cast<std::size_t>(item.caseIndex)];
   p.caseParameters = c.parameters;
   p.caseLabel = c.label;

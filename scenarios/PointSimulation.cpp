@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,27 @@ ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
     snap.absoluteVelocity.push_back(p.v[i]);
   }
   return snap;
+}
+
+// simulation.exact_laws refused the point: what the caps changed and the step to try. A cap's limit grows
+// as 1/dt, so the deficit falls at least as fast as dt while the caps still act; the step that brings it to
+// kCapDeficitFlag in proportion is an upper estimate of the steps per contact needed.
+std::string capsMessage(const PointResult& r) {
+  const double n = r.timeStep.stepsPerContact;
+  const double suggested = std::ceil(n * r.capDeficitRatio / kCapDeficitFlag);
+  char buf[768];
+  std::snprintf(buf, sizeof buf,
+                "simulation.exact_laws: the stability caps changed the contact laws at this point: "
+                "Gonthier's damping was capped in %ld evaluations and the sliding friction in %ld of %ld; "
+                "the uncapped laws would have dissipated %.4g J (normal %.4g J, friction %.4g J) per cycle "
+                "more at the same states, %.2f %% of E_diss = %.4g J (limit %.0f %%). Fix: a smaller time "
+                "step, e.g. simulation.dt: {steps_per_contact: %.0f} (this run: %.3g; the deviation falls at "
+                "least in proportion to dt), or drop exact_laws to accept the capped laws",
+                r.dampingCaps, r.frictionCaps, r.contactEvaluations,
+                r.normalCapDeficitPerCycle + r.frictionCapDeficitPerCycle, r.normalCapDeficitPerCycle,
+                r.frictionCapDeficitPerCycle, 100.0 * r.capDeficitRatio, r.eDissLedgerPerCycle,
+                100.0 * kCapDeficitFlag, suggested, n);
+  return buf;
 }
 
 } // namespace
@@ -152,9 +174,15 @@ PointResult simulatePoint(const Scenario& s, const ModelSetup& m, const BedState
                   100.0 * r.ledgerResidualRatio, 100.0 * kLedgerFailure, settings.dt);
     throw NumericalError(buf);
   }
+  r.normalCapDeficitPerCycle = (t1.normalCapDeficit - t0.normalCapDeficit) / periods;
+  r.frictionCapDeficitPerCycle = (t1.frictionCapDeficit - t0.frictionCapDeficit) / periods;
+  r.capDeficitRatio =
+      (r.normalCapDeficitPerCycle + r.frictionCapDeficitPerCycle) / std::max(r.eDissLedgerPerCycle, 1e-300);
   r.steps = sys.stepCount();
   r.contactEvaluations = sys.contactEvaluations();
   r.dampingCaps = sys.dampingCaps();
+  r.frictionCaps = sys.frictionCaps();
+  if (s.simulation.exactLaws && r.capDeficitRatio > kCapDeficitFlag) throw NumericalError(capsMessage(r));
   r.broadphaseRebuilds = sys.broadphaseRebuilds();
   ModeBed bed0;
   const Aabb bounds = m.walls.bounds();

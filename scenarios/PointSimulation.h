@@ -25,7 +25,12 @@ struct PointResult {
   long steps = 0;
   double wallSeconds = 0; // the whole point: set-up, steps, analysis
   double stepSeconds = 0; // of that, the step loop (discarded and measured periods, with any recording)
-  long contactEvaluations = 0, dampingCaps = 0, broadphaseRebuilds = 0;
+  long contactEvaluations = 0, broadphaseRebuilds = 0;
+  // Evaluations of the whole point where Gonthier's damping cap / the sliding friction's cap acted, and over
+  // the measured window what the uncapped laws would have dissipated more at the same states, per cycle [J]
+  // and against the ledger's dissipation (engine/contact/CapTally.h).
+  long dampingCaps = 0, frictionCaps = 0;
+  double normalCapDeficitPerCycle = 0, frictionCapDeficitPerCycle = 0, capDeficitRatio = 0;
   int threads = 1;             // of the step loop
   MotionModeResult motionMode; // from the bed at the container's x = 0 crossings of the measured window
   int modeSnapshots = 0;
@@ -36,6 +41,10 @@ struct PointResult {
 // Threads for one point of `s` when `concurrentPoints` points share `cores` cores: simulation.threads if
 // given, else (`auto`) the cores left to each point, at least one. Beds below kParallelMinParticles run on
 // one thread whatever this says (DemSystem).
+// The share of the ledger's dissipation beyond which the caps' deficit flags a point (and stops it under
+// simulation.exact_laws).
+inline constexpr double kCapDeficitFlag = 0.01;
+
 int pointThreads(const Scenario& s, int cores, int concurrentPoints);
 
 // The point's simulation at t = 0, as simulatePoint starts it: the bed co-moving with the container, the

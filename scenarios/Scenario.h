@@ -78,6 +78,9 @@ struct SimulationSpec {
   bool liggghtsWiggle = false;
   std::optional<double> dt;     // empty: `dt: auto` or `dt: {steps_per_contact: N}`
   double stepsPerContact = 0.0; // > 0: dt = t_c / N from the auto rule's contact time (`dt` is then empty)
+  // exact_laws: stop a point where the laws' stability caps withheld more than 1 % of its dissipation
+  // (kCapDeficitFlag), instead of only flagging it.
+  bool exactLaws = false;
   unsigned long seed = 1;
   // Threads of one point's step loop (beds of kParallelMinParticles and more only); 0: `auto`, the cores
   // left over by the points running at the same time (resolved by the study runner; 1 elsewhere).

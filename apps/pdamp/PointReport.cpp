@@ -1,12 +1,13 @@
 // The report of a single point: the bed, the model choices, capacity and excitation before it runs; the
 // time step, the step loop and the full results after; its time series and snapshots in the results file.
-#include "results/XdmfWriter.h"
-#include "results/PointJson.h"
 #include "apps/pdamp/RunReport.h"
 #include "containers/Capacity.h"
 #include "core/Harmonic.h"
+#include "results/PointJson.h"
+#include "results/XdmfWriter.h"
 #include "scenarios/StateFile.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace pdamp {
@@ -105,9 +106,22 @@ public:
         "contact evaluations, %ld broadphase rebuilds",
         r.steps, r.wallSeconds, 1e6 * r.wallSeconds / static_cast<double>(r.steps), r.stepSeconds,
         1e6 * r.stepSeconds / static_cast<double>(r.steps), r.contactEvaluations, r.broadphaseRebuilds);
-    if (r.dampingCaps > 0)
-      std::fprintf(say, ", damping capped for stability in %ld evaluations", r.dampingCaps);
     std::fprintf(say, "\n");
+    const double evaluations = static_cast<double>(std::max(1L, r.contactEvaluations));
+    std::fprintf(
+        say,
+        "  caps: normal %ld evaluations (%.3g %%), friction %ld (%.3g %%); exact-law dissipation minus "
+        "this run's: %.4g J per cycle (normal %.4g J, friction %.4g J; %.3g %% of E_diss, a same-state "
+        "estimate)%s\n",
+        r.dampingCaps, 100.0 * static_cast<double>(r.dampingCaps) / evaluations, r.frictionCaps,
+        100.0 * static_cast<double>(r.frictionCaps) / evaluations,
+        r.normalCapDeficitPerCycle + r.frictionCapDeficitPerCycle, r.normalCapDeficitPerCycle,
+        r.frictionCapDeficitPerCycle, 100.0 * r.capDeficitRatio,
+        r.capDeficitRatio > kCapDeficitFlag
+            ? "\n  FLAG: the caps withheld more than 1 % of E_diss: the contact laws here are not the "
+              "paper's; a smaller simulation.dt brings them closer (simulation.exact_laws: true stops "
+              "such a point)"
+            : "");
 
     if (run_.options.json) {
       JsonLine j = pointJson(record);

@@ -1,10 +1,10 @@
 // The report of a study: its plan (cases, model choices, threads) before it runs, a progress line and a JSON
 // line per finished point, and after it how each bed was made and the realisation statistics.
 #include "analysis/RealisationStats.h"
-#include "results/PointJson.h"
 #include "apps/pdamp/Progress.h"
 #include "apps/pdamp/RunReport.h"
 #include "containers/Capacity.h"
+#include "results/PointJson.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,9 +145,10 @@ public:
       std::printf("%s\n",
                   studyPointJson(record, r, containers_[static_cast<std::size_t>(record.caseIndex)]).c_str());
     std::fflush(stdout); // one line per finished point, as it finishes, also into a pipe or file
-    char what[160];
-    std::snprintf(what, sizeof what, "f = %.4g Hz, Gamma = %.4g: eta* = %.4f, %s", record.frequencyHz,
-                  record.gamma, record.etaStar, record.motionMode.c_str());
+    char what[224];
+    std::snprintf(what, sizeof what, "f = %.4g Hz, Gamma = %.4g: eta* = %.4f, %s%s", record.frequencyHz,
+                  record.gamma, record.etaStar, record.motionMode.c_str(),
+                  record.capDeficitRatio > kCapDeficitFlag ? ", FLAG: caps withheld > 1 % of E_diss" : "");
     progress_->pointDone(record.caseLabel.empty() ? std::string(what) : record.caseLabel + ", " + what);
   }
 

@@ -12,17 +12,18 @@
 
 namespace pdamp {
 
-// Friction of one contact (sliding, sticking or history law), the force on body i; adds the power.
+// Friction of one contact (sliding, sticking or history law), the force on body i; adds the power and tallies
+// a capped sliding friction.
 // Forced inline: called from every contact loop, GCC otherwise keeps it out of line and passes n, v_rel and
 // the result through memory for every contact.
 template <FrictionModel F>
 [[gnu::always_inline]] inline Vec3
 tangentialForce(ContactHistory& h, const Vec3& nrm, const Vec3& vRel, double fn, double overlap,
                 double ktCoeff, double tangentialMass, double frictionCap, double historyDamping,
-                const FrictionConstants& fc, double& frictionPower) {
+                const FrictionConstants& fc, double& frictionPower, CapTally& caps) {
   const Vec3 vt = law::tangential(vRel, nrm);
   if constexpr (F == FrictionModel::Sliding) {
-    return slidingFriction(vt, fn, fc.mu, fc.tau, frictionCap, frictionPower);
+    return slidingFriction(vt, fn, fc.mu, fc.tau, frictionCap, frictionPower, caps);
   } else if constexpr (F == FrictionModel::History) {
     const double root = std::sqrt(overlap);
     return historyFriction(h.spring, nrm, vt, fn, fc.mu, ktCoeff * root, historyDamping * std::sqrt(root),
@@ -43,12 +44,20 @@ struct GroupLaw {
   lanes::Real ktCoeff, historyDamping;     // history
   SpringState* springs[lanes::kLanes];     // history
 };
-// What they give: the force on i, n x F_t, the powers, and which lanes had Gonthier's damping capped.
+// What they give: the force on i, n x F_t, the powers, and which lanes had Gonthier's damping or the sliding
+// friction capped, with the power the caps withheld (CapTally.h).
 struct GroupForces { // not value-initialised: groupForces sets every field
   lanes::Real fn, normalPower, frictionPower;
-  lanes::Mask capped;
+  lanes::Mask normalCapped, frictionCapped;
+  lanes::Real normalDeficit, frictionDeficit;
   lanes::Vec f, nxf;
 };
+
+// Lane l's caps added to `caps`, in the order the loops sum their contacts.
+[[gnu::always_inline]] inline void tallyCaps(CapTally& caps, const GroupForces& r, int l) {
+  tallyNormalCap(caps, r.normalCapped[l] != 0, r.normalDeficit[l]);
+  tallyFrictionCap(caps, r.frictionCapped[l] != 0, r.frictionDeficit[l]);
+}
 
 // Lanes [count, kLanes) of each per-lane array take lane 0's entry: a group's unused lanes repeat a used
 // contact (and are discarded), so that they compute nothing that could trap or slow down.
@@ -70,11 +79,14 @@ groupForces(const GroupLaw& law, int count, const lanes::Vec& vRel, const lanes:
     r.frictionPower = Real{};
     r.nxf = {Real{}, Real{}, Real{}};
   }
+  r.frictionCapped = lanes::Mask{}; // only the sliding law has a cap
+  r.frictionDeficit = Real{};
   const BasicNormalForce<Real> fn =
       normalLaw<N>(law.k, law.damping, overlap, overlapRate, law.gonthierDamping, law.maxDamping);
   r.fn = fn.force;
   r.normalPower = fn.dissipatedPower;
-  r.capped = fn.capped;
+  r.normalCapped = fn.capped;
+  r.normalDeficit = fn.capDeficit;
   r.f = r.fn * nrm;
   if constexpr (F == FrictionModel::Sliding) {
     if (fc.mu > 0.0) {
@@ -83,6 +95,8 @@ groupForces(const GroupLaw& law, int count, const lanes::Vec& vRel, const lanes:
       r.f = r.f + ft.force;
       r.nxf = lanes::cross(nrm, ft.force); // the torque on a sphere is -r n x F_t (docs/physics.md 3.1)
       r.frictionPower = ft.power;
+      r.frictionCapped = ft.capped;
+      r.frictionDeficit = ft.capDeficit;
     }
   } else if constexpr (F == FrictionModel::History) {
     const Real root = lanes::sqrt(overlap);

@@ -1,6 +1,7 @@
 #pragma once
 // Tangential contact laws. Both return the force on body i (the one whose contact-point velocity relative to
 // j is v_t) and add the power they dissipate.
+#include "engine/contact/CapTally.h"
 #include "engine/contact/LawArithmetic.h"
 
 #include <algorithm>
@@ -34,7 +35,15 @@ inline constexpr double kFrictionStability = 0.1;
 template <class T> struct TangentialForce {
   law::VecOf<T> force;
   T power;
+  law::MaskOf<T> capped{}; // sliding law: tau was capped (kFrictionStability); the spring laws: false
+  T capDeficit{};          // capped: the uncapped law's dissipated power at this state minus `power`
 };
+
+// Counts a capped evaluation and its deficit (CapTally.h).
+inline void tallyFrictionCap(CapTally& caps, bool capped, double deficit) {
+  caps.friction += capped;
+  caps.frictionDeficit += deficit;
+}
 
 // The sliding law for one contact (T = double) or a register's width of them (lanes::Real). capLimit =
 // kFrictionStability m_t / dt, per contact. No slip (|v_t|^2 < 1e-28) or no load (F_N <= 0): no force, no
@@ -47,18 +56,25 @@ template <class T>
   const T speed = law::sqrt(speed2);
   const T muFn = mu * fn;
   // tau mu F_N may not exceed capLimit
-  const T tauEff = law::select(tau * muFn > capLimit, capLimit / muFn, law::splat<T>(tau));
+  const law::MaskOf<T> capped = law::andNot(tau * muFn > capLimit, none);
+  const T tauEff = law::select(capped, capLimit / muFn, law::splat<T>(tau));
   const T magnitude = muFn * law::tanh(tauEff * speed);
   const T scale = -magnitude / speed;
-  return {law::select(none, law::zeroVec(vt), scale * vt), law::select(none, T{}, magnitude * speed)};
+  TangentialForce<T> r{law::select(none, law::zeroVec(vt), scale * vt),
+                       law::select(none, T{}, magnitude * speed), capped, T{}};
+  // mu |F_N| (tanh(tau |v_t|) - tanh(tau_eff |v_t|)) |v_t|, only where the cap acted: one more tanh.
+  if (law::any(capped))
+    r.capDeficit = law::select(capped, (muFn * law::tanh(tau * speed) - magnitude) * speed, T{});
+  return r;
 }
 
-// One contact; adds the dissipated power.
-inline Vec3 slidingFriction(const Vec3& vt, double fn, double mu, double tau, double capLimit,
-                            double& power) {
+// One contact; adds the dissipated power and tallies a capped tau in `caps`.
+inline Vec3 slidingFriction(const Vec3& vt, double fn, double mu, double tau, double capLimit, double& power,
+                            CapTally& caps) {
   if (mu <= 0.0) return Vec3::Zero();
   const TangentialForce<double> f = slidingLaw(vt, fn, mu, tau, capLimit);
   power += f.power;
+  tallyFrictionCap(caps, f.capped, f.capDeficit);
   return f.force;
 }
 

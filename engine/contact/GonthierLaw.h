@@ -3,6 +3,7 @@
 //   F_N = k d^(3/2) [1 + (dbar/e) d_dot / d_dot_a],   k = 4/3 E* sqrt(R*),
 // where d_dot_a is the approach speed at first touch (the paper prints d_a, but calls it the initial
 // penetration velocity; docs/physics.md 1.2). The contact stores c = (dbar/e)/d_dot_a once, at creation.
+#include "engine/contact/CapTally.h"
 #include "engine/contact/LawArithmetic.h"
 
 namespace pdamp {
@@ -13,6 +14,7 @@ template <class T> struct BasicNormalForce {
   T dissipatedPower;     // (F_N - F_el) d_dot >= 0
   T elasticForce;        // k d^(3/2), for the stored energy 2/5 F_el d
   law::MaskOf<T> capped; // Gonthier: the damping was capped (kDampingStability); the other laws: false
+  T capDeficit;          // capped: the uncapped law's dissipated power at this state minus dissipatedPower
 };
 using NormalForce = BasicNormalForce<double>;
 
@@ -31,21 +33,32 @@ template <class T>
                                                               const T& overlapRate, const T& dampingPerSpeed,
                                                               const T& maxDamping) {
   const T elastic = k * overlap * law::sqrt(overlap);
-  T c = elastic * dampingPerSpeed;
-  const law::MaskOf<T> capped = c > maxDamping;
-  c = law::select(capped, maxDamping, c);
-  T f = elastic + c * overlapRate;
+  const T requested = elastic * dampingPerSpeed;
+  const law::MaskOf<T> capped = requested > maxDamping;
+  const T c = law::select(capped, maxDamping, requested);
   // In a dense bed a contact can be pulled apart faster than d_dot_a e/dbar; the law would then turn
   // tensile. Clamp to zero (docs/physics.md 1.6); the dissipated power stays >= 0.
+  T f = elastic + c * overlapRate;
   f = law::select(f < 0.0, T{}, f);
-  return {f, (f - elastic) * overlapRate, elastic, capped};
+  // What the uncapped law gives at this state, clamped alike: (F_exact - F) d_dot >= 0 in both directions
+  // of d_dot, since F_exact >= F while the contact is compressed and F_exact <= F while it opens.
+  T exact = elastic + requested * overlapRate;
+  exact = law::select(exact < 0.0, T{}, exact);
+  return {f, (f - elastic) * overlapRate, elastic, capped,
+          law::select(capped, (exact - f) * overlapRate, T{})};
 }
 
-// One contact; counts a capped damping in `caps`.
+// Counts a capped evaluation and its deficit (CapTally.h).
+inline void tallyNormalCap(CapTally& caps, bool capped, double deficit) {
+  caps.normal += capped;
+  caps.normalDeficit += deficit;
+}
+
+// One contact; tallies a capped damping in `caps`.
 inline NormalForce gonthierForce(double k, double overlap, double overlapRate, double dampingPerSpeed,
-                                 double maxDamping, long& caps) {
+                                 double maxDamping, CapTally& caps) {
   const NormalForce f = gonthierLaw(k, overlap, overlapRate, dampingPerSpeed, maxDamping);
-  caps += f.capped;
+  tallyNormalCap(caps, f.capped, f.capDeficit);
   return f;
 }
 

@@ -63,6 +63,21 @@ inline lanes::Mask either(const lanes::Mask& a, const lanes::Mask& b) {
   return a | b;
 }
 
+// a and not b.
+inline bool andNot(bool a, bool b) {
+  return a && !b;
+}
+inline lanes::Mask andNot(const lanes::Mask& a, const lanes::Mask& b) {
+  return a & ~b;
+}
+// Is the mask set for one contact, or for any lane?
+inline bool any(bool a) {
+  return a;
+}
+inline bool any(const lanes::Mask& a) {
+  return lanes::any(a);
+}
+
 inline double select(bool m, double a, double b) {
   return m ? a : b;
 }

@@ -60,21 +60,21 @@ template <NormalLaw N, class T>
     const T root = law::sqrt(overlap);
     const T elastic = k * overlap * root;
     const T viscous = damping * law::sqrt(root) * overlapRate;
-    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}};
+    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}, T{}};
   } else {
     const T elastic = k * overlap;
     const T viscous = damping * overlapRate;
-    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}};
+    return {elastic + viscous, viscous * overlapRate, elastic, law::MaskOf<T>{}, T{}};
   }
 }
 
-// One contact of law N; counts a capped Gonthier damping in `caps`.
+// One contact of law N; tallies a capped Gonthier damping in `caps`.
 template <NormalLaw N>
 [[gnu::always_inline]] inline NormalForce normalForce(const NormalLawCoefficients& c, double overlap,
                                                       double overlapRate, double gonthierDamping,
-                                                      double maxDamping, long& caps) {
+                                                      double maxDamping, CapTally& caps) {
   const NormalForce f = normalLaw<N>(c.k, c.damping, overlap, overlapRate, gonthierDamping, maxDamping);
-  if constexpr (N == NormalLaw::Gonthier) caps += f.capped;
+  if constexpr (N == NormalLaw::Gonthier) tallyNormalCap(caps, f.capped, f.capDeficit);
   return f;
 }
 

@@ -254,8 +254,11 @@ template <NormalLaw N, FrictionModel F> void DemSystem::computeForces(double t) 
   totals_.containerWork += wallPower * dt;
   totals_.normalDissipation += total.normalPower * dt;
   totals_.frictionWork += total.frictionPower * dt;
+  totals_.normalCapDeficit += total.caps.normalDeficit * dt;
+  totals_.frictionCapDeficit += total.caps.frictionDeficit * dt;
   contactEvaluations_ += total.evaluations;
-  dampingCaps_ += total.caps;
+  dampingCaps_ += total.caps.normal;
+  frictionCaps_ += total.caps.friction;
 }
 
 } // namespace pdamp

@@ -81,6 +81,8 @@ public:
   long contactEvaluations() const { return contactEvaluations_; }
   // Evaluations where the Gonthier damping was capped for stability (contacts born slow, loaded hard).
   long dampingCaps() const { return dampingCaps_; }
+  // Evaluations where the sliding friction's tau was capped for stability (hard contacts, any slip).
+  long frictionCaps() const { return frictionCaps_; }
   long broadphaseRebuilds() const;
 
   // For the binary-impact tool: overlap of particle i with analytic wall w of its box compartment.
@@ -123,6 +125,7 @@ private:
   EnergyTotals totals_;
   long contactEvaluations_ = 0;
   long dampingCaps_ = 0;
+  long frictionCaps_ = 0;
 
   // The threaded step (pool_ set): the pairs in segments of fixed chunks (PairSegments), then the deferred
   // particles' slots and every particle's analytic walls in fixed chunks of particles. Chunk sums of the

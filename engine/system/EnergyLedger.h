@@ -11,6 +11,9 @@ struct EnergyTotals {
   double containerWork = 0.0;     // work of all wall forces on the particles [J]
   double normalDissipation = 0.0; // Gonthier damping [J]
   double frictionWork = 0.0;      // of the sliding or sticking friction, -sum F_t . v_t dt [J]
+  // Not part of the balance: what the uncapped laws would have dissipated at the same states minus what the
+  // capped laws did, where a stability cap acted (engine/contact/CapTally.h) [J].
+  double normalCapDeficit = 0.0, frictionCapDeficit = 0.0;
 };
 
 struct EnergyState {

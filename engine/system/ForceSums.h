@@ -3,6 +3,7 @@
 // chunks depend on the bed alone, never on the thread count, and the chunk sums are combined in chunk order,
 // so every sum is the same however many threads ran.
 #include "core/Vec3.h"
+#include "engine/contact/CapTally.h"
 
 #include <cstddef>
 
@@ -11,7 +12,8 @@ namespace pdamp {
 struct ContactSums {
   Vec3 bed = Vec3::Zero(); // force of the walls on the particles
   double normalPower = 0, frictionPower = 0;
-  long evaluations = 0, caps = 0;
+  long evaluations = 0;
+  CapTally caps; // where the laws' stability caps acted, and what they withheld
 };
 
 inline void add(ContactSums& to, const ContactSums& part) {
@@ -19,7 +21,7 @@ inline void add(ContactSums& to, const ContactSums& part) {
   to.normalPower += part.normalPower;
   to.frictionPower += part.frictionPower;
   to.evaluations += part.evaluations;
-  to.caps += part.caps;
+  add(to.caps, part.caps);
 }
 
 inline constexpr std::size_t kPairChunk = 4096;

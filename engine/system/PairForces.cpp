@@ -226,7 +226,7 @@ void PairForces::group(LaneGroup& g, double t, ContactSums& sums, Emit& emit) {
 
   for (int l = 0; l < count; ++l) {
     ++sums.evaluations;
-    if constexpr (N == NormalLaw::Gonthier) sums.caps += lf.capped[l] != 0;
+    tallyCaps(sums.caps, lf, l);
     sums.normalPower += lf.normalPower[l];
     Vec3 fi(lf.f.x[l], lf.f.y[l], lf.f.z[l]);
     Vec3 torque(lf.nxf.x[l], lf.nxf.y[l], lf.nxf.z[l]);
@@ -238,7 +238,7 @@ void PairForces::group(LaneGroup& g, double t, ContactSums& sums, Emit& emit) {
       const Vec3 n(nrm.x[l], nrm.y[l], nrm.z[l]);
       const Vec3 ft = tangentialForce<F>(c.h, n, Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), lf.fn[l], overlap[l],
                                          pc.ktCoeff, pc.tangentialMass, c.frictionCap,
-                                         pc.law.tangentialDamping, friction_, sums.frictionPower);
+                                         pc.law.tangentialDamping, friction_, sums.frictionPower, sums.caps);
       fi += ft;
       torque = n.cross(ft);
     }

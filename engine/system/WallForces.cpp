@@ -278,7 +278,7 @@ void WallForces::group(Group& g, double t, const WallPose& pose, ContactSums& su
   for (int l = 0; l < count; ++l) {
     const std::size_t i = g.i[l];
     ++sums.evaluations;
-    if constexpr (N == NormalLaw::Gonthier) sums.caps += lf.capped[l] != 0;
+    tallyCaps(sums.caps, lf, l);
     sums.normalPower += lf.normalPower[l];
     Vec3 fi(lf.f.x[l], lf.f.y[l], lf.f.z[l]);
     if constexpr (F == FrictionModel::Sliding || F == FrictionModel::History) {
@@ -287,7 +287,7 @@ void WallForces::group(Group& g, double t, const WallPose& pose, ContactSums& su
     } else if constexpr (F == FrictionModel::Sticking) { // the spring law, one contact at a time
       const Vec3 ft = tangentialForce<F>(*g.c[l], g.n[l], Vec3(vRel.x[l], vRel.y[l], vRel.z[l]), lf.fn[l],
                                          overlap[l], kt_[i], mt_[i], frictionCap_[i],
-                                         law_[i].tangentialDamping, friction_, sums.frictionPower);
+                                         law_[i].tangentialDamping, friction_, sums.frictionPower, sums.caps);
       fi += ft;
       p.torque[i] -= radius[l] * g.n[l].cross(ft);
     }
@@ -315,7 +315,7 @@ inline void WallForces::contact(std::size_t i, ContactHistory& c, const Vec3& nr
   Vec3 fi = fn.force * nrm;
   if constexpr (F != FrictionModel::None) {
     const Vec3 ft = tangentialForce<F>(c, nrm, vRel, fn.force, overlap, kt_[i], mt_[i], frictionCap_[i],
-                                       law_[i].tangentialDamping, friction_, sums.frictionPower);
+                                       law_[i].tangentialDamping, friction_, sums.frictionPower, sums.caps);
     fi += ft;
     p.torque[i] -= arm * nrm.cross(ft);
   }

@@ -1,4 +1,4 @@
-// `simulation:`: periods, integrator, container path, time step, seed, realisations and threads.
+// `simulation:`: periods, integrator, container path, time step, exact laws, seed, realisations and threads.
 #include "scenarios/loader/Sections.h"
 
 #include <limits>
@@ -7,7 +7,7 @@ namespace pdamp::loader {
 
 SimulationSpec readSimulation(const YamlReader& in, const Entry& e) {
   in.requireMap(e, {"periods", "discard_periods", "integrator", "container_path", "dt", "seed",
-                    "realisations", "threads"});
+                    "realisations", "threads", "exact_laws"});
   SimulationSpec s;
   if (auto r = in.find(e, "realisations"))
     s.realisations = in.integer(*r, "an integer >= 1 (independently filled beds per point)",
@@ -53,6 +53,7 @@ SimulationSpec readSimulation(const YamlReader& in, const Entry& e) {
       s.threads = in.integer(*t, "'auto' or an integer >= 1 (threads of one point's step loop)",
                              [](long long x) { return x >= 1 && x <= 1024; });
   }
+  if (auto x = in.find(e, "exact_laws")) s.exactLaws = in.boolean(*x);
   if (auto seed = in.find(e, "seed")) {
     const std::optional<unsigned long> v = parseInteger<unsigned long>(seed->node);
     if (!v) in.failValue(*seed, "must be a non-negative integer, got " + describe(seed->node));

@@ -60,7 +60,7 @@ TEST(Dbar, RejectsRestitutionOutsideOpenInterval) {
 }
 
 TEST(Gonthier, ClampsTensionAndDissipatesNonNegativePower) {
-  long caps = 0;
+  CapTally caps;
   // Separating faster than d_dot_a e/dbar: the law would pull; the clamp returns zero force.
   const NormalForce f = gonthierForce(1e9, 1e-6, -10.0, 1.0, 1e300, caps);
   EXPECT_EQ(f.force, 0.0);
@@ -68,7 +68,8 @@ TEST(Gonthier, ClampsTensionAndDissipatesNonNegativePower) {
   const NormalForce g = gonthierForce(1e9, 1e-6, 0.5, 1.0, 1e300, caps);
   EXPECT_NEAR(g.force, 1e9 * 1e-9 * 1.5, 1e-12);
   EXPECT_NEAR(g.dissipatedPower, 1e9 * 1e-9 * 0.5 * 0.5, 1e-12);
-  EXPECT_EQ(caps, 0);
+  EXPECT_EQ(caps.normal, 0);
+  EXPECT_EQ(caps.normalDeficit, 0.0);
 }
 
 } // namespace

@@ -71,6 +71,7 @@ template <NormalLaw N> void checkNormalLaw() {
       expectSame(group.dissipatedPower[l], one.dissipatedPower);
       expectSame(group.elasticForce[l], one.elasticForce);
       EXPECT_EQ(group.capped[l] != 0, one.capped);
+      expectSame(group.capDeficit[l], one.capDeficit);
     }
   }
 }
@@ -97,11 +98,14 @@ TEST(LawForms, SlidingLanesAreTheOneContactLaw) {
     const TangentialForce<Real> group = slidingLaw(lanesOf(in.vt), lanesOf(fn), kMu, kTau, lanesOf(in.cap));
     for (int l = 0; l < kLanes; ++l) {
       double power = 0.0;
-      const Vec3 one = slidingFriction(in.vt[l], fn[l], kMu, kTau, in.cap[l], power);
+      CapTally caps;
+      const Vec3 one = slidingFriction(in.vt[l], fn[l], kMu, kTau, in.cap[l], power, caps);
       expectSame(group.force.x[l], one.x());
       expectSame(group.force.y[l], one.y());
       expectSame(group.force.z[l], one.z());
       expectSame(group.power[l], power);
+      EXPECT_EQ(group.capped[l] != 0, caps.friction == 1);
+      expectSame(group.capDeficit[l], caps.frictionDeficit);
       capped += fn[l] > 0.0 && kTau * kMu * fn[l] > in.cap[l];
       uncapped += fn[l] > 0.0 && kTau * kMu * fn[l] <= in.cap[l];
       still += in.vt[l].squaredNorm() < 1e-28;

@@ -260,7 +260,9 @@ TEST(PointFields, AnOlderFileWithoutTheLaterColumnsReadsWithTheirStandIns) {
   }
   // The columns that came after the first files (docs/results-file.md).
   EXPECT_EQ(later, (std::set<std::string>{"item_id", "case_index", "point_index", "realisation", "case_label",
-                                          "eta_star_drift"}));
+                                          "eta_star_drift", "contact_evaluations", "normal_caps", "friction_caps",
+                                          "cap_deficit_normal_J", "cap_deficit_friction_J",
+                                          "cap_deficit_ratio"}));
   const std::vector<PointRecord> read = ResultsReader(path).points();
   ASSERT_EQ(read.size(), static_cast<std::size_t>(kRecords));
   const PointRecord defaults;
@@ -380,6 +382,12 @@ TEST(PointFields, TheJsonLineKeepsItsKeysOrderAndNumberFormat) {
   p.dt = 1.5e-6;
   p.steps = 156975;
   p.wallSeconds = 12.5;
+  p.contactEvaluations = 917509;
+  p.normalCaps = 262189;
+  p.frictionCaps = 558062;
+  p.normalCapDeficitPerCycle = 1.5e-4;
+  p.frictionCapDeficitPerCycle = 3.5e-4;
+  p.capDeficitRatio = 0.18;
   p.motionMode = "bouncing \"bed\"";
   p.motionModeMetrics = " {\"layers\": 4} \n";
   p.itemId = 7;
@@ -395,6 +403,8 @@ TEST(PointFields, TheJsonLineKeepsItsKeysOrderAndNumberFormat) {
             "\"loss_factor\":-4.5,\"m_eff_ratio\":null,\"e_diss_cycle_J\":0.0027,\"e_diss_ledger_J\":0.00275,"
             "\"dissipation_normal_J\":0.00175,\"dissipation_friction_J\":0.001,\"container_work_J\":0.0027,"
             "\"ledger_residual_ratio\":8.25e-06,\"dt_s\":1.5e-06,\"steps\":156975,\"wall_s\":12.5,"
+            "\"contact_evaluations\":917509,\"normal_caps\":262189,\"friction_caps\":558062,"
+            "\"cap_deficit_normal_J\":0.00015,\"cap_deficit_friction_J\":0.00035,\"cap_deficit_ratio\":0.18,"
             "\"motion_mode\":\"bouncing \\\"bed\\\"\",\"motion_mode_metrics\":{\"layers\": 4}}");
   JsonLine j;
   EXPECT_EQ(studyPlaceJson(j, p).str(),
