@@ -27,8 +27,9 @@ struct FrictionConstants {
 // Regularised sliding friction, paper Eq. (15): F_R = -mu |F_N| t tanh(tau |v_t|).
 // Near v_t = 0 it acts as a viscous damper c = mu F_N tau on the tangential mass m_t = 2/7 m*; an explicit
 // scheme is stable only for c dt / m_t below about 0.16 (Gear, docs/physics.md 3.2), so tau is capped at
-// kFrictionStability m_t / (mu F_N dt). The cap only acts in the slow-slip regime of hard contacts; it tends
-// to the paper's law as dt -> 0.
+// kFrictionStability m_t / (mu F_N dt). It tends to the paper's law as dt -> 0, but at the auto time step it
+// acts in ordinary impacts, not only in slow slip (60.8 % of all evaluations at the baseline point), so the
+// law reports each capped evaluation and the dissipation it withheld (CapTally.h).
 inline constexpr double kFrictionStability = 0.1;
 
 // A tangential law's force on body i and the power it adds, for one contact or a register's width of them.

@@ -24,8 +24,10 @@ inline constexpr double kApproachSpeedFloor = 1e-3; // m/s
 
 // The law's viscous coefficient c = F_el (dbar/e)/d_dot_a grows without bound for a contact born slowly and
 // loaded hard later (a resting bed that is then struck); an explicit step is stable only for c dt / m* below
-// about 0.16 (docs/physics.md 4.5). maxDamping = kDampingStability m*/dt caps c there; an impact that
-// starts at its own approach speed never reaches the cap at the auto time step.
+// about 0.16 (docs/physics.md 4.5). maxDamping = kDampingStability m*/dt caps c there (scaled by 2/z in
+// packed beds, engine/system/DampingCaps.h). Where it acts the law is not Eq. 12, and that is common at the
+// auto time step: 28.6 % of all evaluations at the baseline point. So the law reports each capped evaluation
+// and the dissipation it withheld (capDeficit, CapTally.h; docs/engine.md "Where the caps act").
 inline constexpr double kDampingStability = 0.1;
 
 template <class T>

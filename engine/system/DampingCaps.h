@@ -1,12 +1,13 @@
 #pragma once
-// The damping caps keep one contact's damping (the Gonthier dashpot, and friction in slow slip, where
+// The damping caps keep one contact's damping (the Gonthier dashpot, and friction in its linear range, where
 // c = tau mu F_N) inside Gear's stable range; a sphere held by z contacts sees their sum (in a packed bed z
 // is 6-12), so each contact's caps shrink by kCapNeighbours / z once z exceeds kCapNeighbours. Without it a
 // resting 550-sphere bed shaken at 40 Hz, Gamma 1 gained 9 % of its dissipation at dt = t_c/20 and the run
 // was stopped. z counts the candidate pairs of the list (touching or within the skin) and the walls touched
 // at the rebuild: an upper bound of the contacts until the next rebuild, fixed between rebuilds and computed
-// serially, so the caps are the same whatever the thread count. The caps only bind for hard, slow contacts
-// and tend to the laws themselves as dt -> 0.
+// serially, so the caps are the same whatever the thread count. The caps tend to the laws themselves as
+// dt -> 0, but at the auto time step they bind often (baseline point: damping in 28.6 %, friction in 60.8 %
+// of all evaluations); every point reports where and by how much (engine/contact/CapTally.h).
 
 namespace pdamp {
 
