@@ -46,8 +46,8 @@ ModeSnapshot modeSnapshot(const DemSystem& sys, long long halfPeriod) {
 }
 
 // simulation.exact_laws refused the point: what the caps changed and the step to try. A cap's limit grows
-// as 1/dt, so the deficit falls at least as fast as dt while the caps still act; the step that brings it to
-// kCapDeficitFlag in proportion is an upper estimate of the steps per contact needed.
+// as 1/dt, and where measured the deficit fell faster than dt (docs/engine.md, "Where the caps act"), so the
+// step that would bring it to kCapDeficitFlag in proportion to dt is an upper estimate of the one needed.
 std::string capsMessage(const PointResult& r) {
   const double n = r.timeStep.stepsPerContact;
   const double suggested = std::ceil(n * r.capDeficitRatio / kCapDeficitFlag);
@@ -57,8 +57,8 @@ std::string capsMessage(const PointResult& r) {
                 "Gonthier's damping was capped in %ld evaluations and the sliding friction in %ld of %ld; "
                 "the uncapped laws would have dissipated %.4g J (normal %.4g J, friction %.4g J) per cycle "
                 "more at the same states, %.2f %% of E_diss = %.4g J (limit %.0f %%). Fix: a smaller time "
-                "step, e.g. simulation.dt: {steps_per_contact: %.0f} (this run: %.3g; the deviation falls at "
-                "least in proportion to dt), or drop exact_laws to accept the capped laws",
+                "step, e.g. simulation.dt: {steps_per_contact: %.0f} (this run: %.3g; an upper estimate, the "
+                "deviation scaled in proportion to dt), or drop exact_laws to accept the capped laws",
                 r.dampingCaps, r.frictionCaps, r.contactEvaluations,
                 r.normalCapDeficitPerCycle + r.frictionCapDeficitPerCycle, r.normalCapDeficitPerCycle,
                 r.frictionCapDeficitPerCycle, 100.0 * r.capDeficitRatio, r.eDissLedgerPerCycle,
