@@ -259,10 +259,10 @@ TEST(PointFields, AnOlderFileWithoutTheLaterColumnsReadsWithTheirStandIns) {
     H5Fclose(file);
   }
   // The columns that came after the first files (docs/results-file.md).
-  EXPECT_EQ(later, (std::set<std::string>{"item_id", "case_index", "point_index", "realisation", "case_label",
-                                          "eta_star_drift", "contact_evaluations", "normal_caps", "friction_caps",
-                                          "cap_deficit_normal_J", "cap_deficit_friction_J",
-                                          "cap_deficit_ratio"}));
+  EXPECT_EQ(later,
+            (std::set<std::string>{"item_id", "case_index", "point_index", "realisation", "case_label",
+                                   "eta_star_drift", "contact_evaluations", "normal_caps", "friction_caps",
+                                   "cap_deficit_normal_J", "cap_deficit_friction_J", "cap_deficit_ratio"}));
   const std::vector<PointRecord> read = ResultsReader(path).points();
   ASSERT_EQ(read.size(), static_cast<std::size_t>(kRecords));
   const PointRecord defaults;
