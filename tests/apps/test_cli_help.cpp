@@ -202,6 +202,8 @@ TEST(CliHelp, OutputShorthandsAndSetOverridesApplyInCommandLineOrder) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
+    // Each case is another scenario, and a run never replaces another scenario's finished results.
+    std::remove(out.c_str());
     const Outcome o = pdamp("run " + scenario + shortRun + " " + c.args);
     ASSERT_EQ(o.exitCode, 0) << o.err;
     const ResultsReader r(out);
